@@ -27,6 +27,13 @@ class InvalidInput : public std::runtime_error {
   std::vector<InputError> errors_;
 };
 
+/// A document that is not well-formed (not JSON, nested too deep, a key twice, a number out of
+/// range): the server answers 400 instead of the 422 of a well-formed document with wrong values.
+class MalformedDocument : public InvalidInput {
+ public:
+  using InvalidInput::InvalidInput;
+};
+
 /// A run that diverged (NaN, negative density or pressure): says where and when.
 class DivergenceError : public std::runtime_error {
  public:
