@@ -148,16 +148,16 @@ try {
   await expectRoute('key conflict', '/v1/jobs', 'POST', '/v1/jobs', { body: theodorsen(1.0, 3.0), headers: key }, 409);
   await expectRoute('list', '/v1/jobs', 'GET', '/v1/jobs?limit=2', {}, 200);
   await expectRoute('list bad state', '/v1/jobs', 'GET', '/v1/jobs?state=done', {}, 400);
-  await expectRoute('cancel finished', '/v1/jobs/{id}/cancel', 'POST', `/v1/jobs/${id}/cancel`, {}, 409);
+  await expectRoute('cancel finished', '/v1/jobs/{id}/cancel', 'POST', `/v1/jobs/${id}/cancel`, { body: {} }, 409);
   const long = await expectRoute('submit long', '/v1/jobs', 'POST', '/v1/jobs', { body: theodorsen(300, 4.0) }, 202);
   const queued = await expectRoute('submit queued', '/v1/jobs', 'POST', '/v1/jobs', { body: theodorsen(300, 5.0) }, 202);
-  await expectRoute('cancel queued', '/v1/jobs/{id}/cancel', 'POST', `/v1/jobs/${queued.json.id}/cancel`, {}, 200);
+  await expectRoute('cancel queued', '/v1/jobs/{id}/cancel', 'POST', `/v1/jobs/${queued.json.id}/cancel`, { body: {} }, 200);
   for (let i = 0; i < 100; i++) {
     const j = await call('GET', `/v1/jobs/${long.json.id}`);
     if (j.json.state === 'running') break;
     await new Promise((r) => setTimeout(r, 20));
   }
-  await expectRoute('cancel running', '/v1/jobs/{id}/cancel', 'POST', `/v1/jobs/${long.json.id}/cancel`, {}, 202);
+  await expectRoute('cancel running', '/v1/jobs/{id}/cancel', 'POST', `/v1/jobs/${long.json.id}/cancel`, { body: {} }, 202);
   await expectRoute('result of canceled', '/v1/jobs/{id}/result', 'GET', `/v1/jobs/${queued.json.id}/result`, {}, 409);
   await expectRoute('no such job', '/v1/jobs/{id}', 'GET', '/v1/jobs/999999', {}, 404);
   await expectRoute('no such events', '/v1/jobs/{id}/events', 'GET', '/v1/jobs/999999/events', {}, 404);

@@ -50,6 +50,7 @@ http::ServerOptions parse_serve_options(const Args& args) {
     else if (a == "--max-queued") o.limits.max_queued = static_cast<std::size_t>(parse_int(a, value(), 1, 1000000));
     else if (a == "--http-threads") o.http_threads = parse_int(a, value(), 2, 256);
     else if (a == "--access-log") o.access_log = true;
+    else if (a == "--public-host") o.public_hosts.push_back(value());
     else if (a == "--executor") {
       o.executor = value();
       if (o.executor != "local" && o.executor != "slurm") throw InvalidInput("argv", "--executor is local or slurm");

@@ -9,9 +9,11 @@
 #include <iostream>
 #include <openssl/crypto.h>
 
+#include "server/http/guarded_server.hpp"
 #include "server/http/problem.hpp"
 #include "server/http/routes.hpp"
 #include "server/jobs/local_pool_executor.hpp"
+#include "server/jobs/result_files.hpp"
 #include "server/slurm/slurm_executor.hpp"
 
 namespace flutterlab::http {
@@ -19,6 +21,19 @@ using nlohmann::json;
 
 bool is_default_loopback(const std::string& host) {
   return host == "127.0.0.1" || host == "localhost" || host == "::1";
+}
+
+std::string host_header_name(const std::string& header) {
+  std::string name;
+  if (!header.empty() && header.front() == '[') {
+    const auto close = header.find(']');
+    name = header.substr(1, close == std::string::npos ? std::string::npos : close - 1);
+  } else {
+    const auto colon = header.rfind(':');
+    name = header.substr(0, colon);
+  }
+  for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return name;
 }
 
 std::vector<RouteInfo> route_table() {
@@ -44,17 +59,6 @@ std::vector<RouteInfo> route_table() {
   return routes;
 }
 
-namespace {
-/// httplib 0.11.4 listens with a backlog of 5, frozen in the .so (CPPHTTPLIB_LISTEN_BACKLOG). A burst
-/// of connections then overflows the accept queue; the dropped handshakes are retransmitted after
-/// about 1 s, past the keep-alive timeout, and httplib closes them unanswered. Linux lets listen()
-/// be called again on a listening socket to change the backlog, which this does after binding.
-class HttpServer : public httplib::Server {
- public:
-  void widen_backlog(int backlog) { ::listen(svr_sock_, backlog); }
-};
-}  // namespace
-
 /// The executor the options name: the local worker pool, or Slurm job arrays.
 std::unique_ptr<jobs::Executor> make_executor(const ServerOptions& o, jobs::ExecutorContext ctx) {
   if (o.executor == "slurm") return std::make_unique<jobs::SlurmExecutor>(std::move(ctx), o.slurm);
@@ -68,7 +72,7 @@ struct App::Impl {
   std::unique_ptr<jobs::Executor> executor;
   jobs::JobService service;
   RouteContext ctx;
-  HttpServer server;
+  GuardedServer server;
   bool bound = false;
   std::atomic<bool> stopped{false};
   std::mutex stop_mutex;
@@ -78,11 +82,27 @@ struct App::Impl {
         store((std::filesystem::create_directories(options.data_dir), options.data_dir / "flutterlab.sqlite3")),
         executor(make_executor(options, jobs::ExecutorContext{&store, &events, options.data_dir, runner,
                                                               jobs::process_owner_id(), options.lease_seconds})),
-        service(store, *executor, events, options.data_dir, options.limits) {
+        service(store, *executor, events, options.data_dir, options.limits),
+        server(connection_limits(options)) {
+    if (const int removed = jobs::remove_orphaned_temporaries(options.data_dir); removed > 0)
+      std::cerr << "flutterlab: removed " << removed << " unfinished result file(s) of an earlier run\n";
     ctx.service = &service;
     ctx.runner = std::move(runner);
     ctx.options = &options;
     configure();
+  }
+
+  static ConnectionLimits connection_limits(const ServerOptions& o) {
+    ConnectionLimits l;
+    l.header_timeout = std::chrono::seconds(o.header_timeout_seconds);
+    l.body_timeout = std::chrono::seconds(o.body_timeout_seconds);
+    l.answer_timeout = std::chrono::seconds(o.answer_timeout_seconds);
+    l.keep_alive = std::chrono::seconds(o.keep_alive_seconds);
+    l.max_header_bytes = o.max_header_bytes;
+    l.max_body_bytes = o.max_body_bytes;
+    // Half the ordinary threads may wait for or read requests; the rest always serve answers.
+    l.max_reading = std::max(1, o.http_threads / 2);
+    return l;
   }
 
   bool authorized(const httplib::Request& req) const {
@@ -91,55 +111,172 @@ struct App::Impl {
     return got.size() == expected.size() && CRYPTO_memcmp(got.data(), expected.data(), got.size()) == 0;
   }
 
+  /// The Host names this server answers to: loopback, the bound address, --public-host, and the
+  /// address the client connected to (a DNS-rebinding page sends its own name, never that).
+  bool allowed_host(const httplib::Request& req) const {
+    const std::string name = host_header_name(req.get_header_value("Host"));
+    if (is_default_loopback(name) || name == host_header_name(options.host) || name == req.local_addr) return true;
+    for (const std::string& h : options.public_hosts)
+      if (name == host_header_name(h)) return true;
+    return false;
+  }
+
+  /// Same origin: the Origin's authority is the Host the request was sent to.
+  static bool same_origin(const httplib::Request& req) {
+    const std::string origin = req.get_header_value("Origin");
+    const std::string host = req.get_header_value("Host");
+    for (const char* scheme : {"http://", "https://"})
+      if (origin.size() == std::string(scheme).size() + host.size() && origin.rfind(scheme, 0) == 0 &&
+          std::equal(host.begin(), host.end(), origin.begin() + static_cast<long>(std::string(scheme).size()),
+                     [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) ==
+                                                 std::tolower(static_cast<unsigned char>(b)); }))
+        return true;
+    return false;
+  }
+
+  /// The checks every request passes before its route: Host, header sizes, the announced body,
+  /// then for writes the origin, the token and the media type. Answers and returns Handled when one fails.
+  httplib::Server::HandlerResponse admit(const httplib::Request& req, httplib::Response& res) {
+    using R = httplib::Server::HandlerResponse;
+    if (!req.has_header("Host") && req.version != "HTTP/1.0") {
+      send_problem(res, 400, "an HTTP/1.1 request needs a Host header", "Host");
+      return R::Handled;
+    }
+    if (req.has_header("Host") && !allowed_host(req)) {
+      send_problem(res, 421,
+                   "this server does not answer to the host name '" + req.get_header_value("Host").substr(0, 100) +
+                       "'; use 127.0.0.1 or localhost, or start it with --public-host NAME",
+                   "Host");
+      return R::Handled;
+    }
+    // httplib adds REMOTE_ADDR, REMOTE_PORT, LOCAL_ADDR and LOCAL_PORT to the headers it read.
+    if (static_cast<int>(req.headers.size()) > options.max_headers + 4) {
+      GuardedServer::close_after_answer();
+      send_problem(res, 431, "more than " + std::to_string(options.max_headers) + " header lines");
+      return R::Handled;
+    }
+    if (req.has_header("Content-Length")) {
+      const std::string v = req.get_header_value("Content-Length");
+      std::uint64_t length = 0;
+      const bool digits = !v.empty() && v.size() <= 19 && v.find_first_not_of("0123456789") == std::string::npos;
+      if (digits) length = std::stoull(v);
+      if (!digits || length > options.max_body_bytes) {
+        GuardedServer::close_after_answer();  // the body is not read
+        send_problem(res, digits ? 413 : 400,
+                     digits ? "the request body of " + v + " bytes is larger than this server accepts (" +
+                                  std::to_string(options.max_body_bytes) + " bytes)"
+                            : "Content-Length must be a number of bytes",
+                     "Content-Length");
+        return R::Handled;
+      }
+    }
+    const bool write = req.method != "GET" && req.method != "HEAD" && req.method != "OPTIONS";
+    if (!write) return R::Unhandled;
+    if (req.has_header("Origin") && !same_origin(req)) {
+      GuardedServer::close_after_answer();
+      send_problem(res, 403,
+                   "cross-origin " + req.method + " requests are refused (Origin '" +
+                       req.get_header_value("Origin").substr(0, 100) + "')",
+                   "Origin");
+      return R::Handled;
+    }
+    if (!options.token.empty() && !authorized(req)) {
+      GuardedServer::close_after_answer();
+      res.set_header("WWW-Authenticate", "Bearer realm=\"flutterlab\"");
+      send_problem(res, 401, "this server needs 'Authorization: Bearer <token>' for " + req.method + " requests",
+                   "Authorization");
+      return R::Handled;
+    }
+    const std::string type = req.get_header_value("Content-Type");
+    if (type.substr(0, type.find(';')) != "application/json") {
+      GuardedServer::close_after_answer();
+      send_problem(res, 415,
+                   req.method + " requests take Content-Type: application/json (got '" +
+                       (type.empty() ? std::string("none") : type.substr(0, 100)) + "')",
+                   "Content-Type");
+      return R::Handled;
+    }
+    return R::Unhandled;
+  }
+
   void configure() {
     // 1. Threads, sizes and timeouts (stack-notes 2.1: the .so's macros are frozen; use setters).
-    const int n = options.http_threads;
+    //    Event streams hold a thread each for a job's life: they get threads of their own on top of
+    //    the ordinary ones, and the cap keeps them from taking more.
+    const int n = options.http_threads + options.max_event_streams;
     server.new_task_queue = [n] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
     server.set_payload_max_length(options.max_body_bytes);
     server.set_keep_alive_timeout(options.keep_alive_seconds);
     server.set_keep_alive_max_count(1000);
     server.set_tcp_nodelay(true);  // small JSON answers: no 40 ms Nagle / delayed-ACK stalls
-    server.set_read_timeout(10);
-    server.set_write_timeout(10);
+    server.set_read_timeout(5);
+    server.set_write_timeout(5);
 
-    // 2. Writes need the bearer token whenever one is configured (always off 127.0.0.1).
+    // 2. Host, sizes, origin, token and media type before any route reads the body.
     server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-      const bool write = req.method != "GET" && req.method != "HEAD";
-      if (write && !options.token.empty() && !authorized(req)) {
-        res.set_header("WWW-Authenticate", "Bearer realm=\"flutterlab\"");
-        send_problem(res, 401, "this server needs 'Authorization: Bearer <token>' for " + req.method + " requests",
-                     "Authorization");
+      try {
+        return admit(req, res);
+      } catch (...) {
+        send_problem(res, 400, "the request could not be read");
         return httplib::Server::HandlerResponse::Handled;
       }
-      return httplib::Server::HandlerResponse::Unhandled;
+    });
+    // A body announced as too large is refused before the client sends it.
+    server.set_expect_100_continue_handler([this](const httplib::Request& req, httplib::Response& res) {
+      const std::string v = req.get_header_value("Content-Length");
+      if (!v.empty() && v.size() <= 19 && v.find_first_not_of("0123456789") == std::string::npos &&
+          std::stoull(v) <= options.max_body_bytes)
+        return 100;
+      GuardedServer::close_after_answer();
+      res.status = 413;
+      return 413;
     });
 
     // 3. Errors: problem+json everywhere, nothing of an exception's text leaks except our own
-    //    input messages.
+    //    input messages, and no handler of an error can throw past itself.
     server.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
       try {
-        std::rethrow_exception(ep);
-      } catch (const InvalidInput& e) {
-        send_input_error(res, e);
-      } catch (const json::exception& e) {
-        send_problem(res, 400, std::string("malformed document: ") + e.what());
-      } catch (const std::exception& e) {
-        std::cerr << "flutterlab: " << req.method << " " << req.path << ": " << e.what() << "\n";
-        send_problem(res, 500, "internal error; the server log has the details");
+        try {
+          std::rethrow_exception(ep);
+        } catch (const MalformedDocument& e) {
+          send_input_error(res, e, 400);
+        } catch (const InvalidInput& e) {
+          send_input_error(res, e, 422);
+        } catch (const json::exception& e) {
+          send_problem(res, 400, std::string("malformed document: ") + e.what());
+        } catch (const std::exception& e) {
+          std::cerr << "flutterlab: " << req.method << " " << req.path.substr(0, 200) << ": " << e.what() << "\n";
+          send_problem(res, 500, "internal error; the server log has the details");
+        }
       } catch (...) {
-        send_problem(res, 500, "internal error");
+        res.status = 500;
+        res.set_content(R"({"type":"about:blank","title":"internal error","status":500,"detail":"internal error"})",
+                        "application/problem+json");
       }
     });
     server.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
-      if (!res.body.empty()) return;  // a route already wrote its problem document
-      std::string detail = status_title(res.status);
-      if (res.status == 404) detail = "no route " + req.method + " " + req.path.substr(0, 200);
-      if (res.status == 413) detail = "the request body is larger than this server accepts";
-      send_problem(res, res.status, detail);
+      try {
+        // What the connection's limits stopped (the read failed, httplib says 400).
+        if (const Connection* c = GuardedServer::current_connection()) {
+          if (c->header_budget_exceeded) res.status = 431, res.body.clear();
+          else if (c->body_budget_exceeded) res.status = 413, res.body.clear();
+          else if (c->timed_out) res.status = 408, res.body.clear();
+        }
+        if (!res.body.empty()) return;  // a route already wrote its problem document
+        std::string detail = status_title(res.status);
+        if (res.status == 404) detail = "no route " + req.method + " " + req.path.substr(0, 200);
+        if (res.status == 408) detail = "the request was not sent in time";
+        if (res.status == 413) detail = "the request body is larger than this server accepts";
+        if (res.status == 414) detail = "the request line is longer than 8,192 bytes";
+        if (res.status == 431) detail = "the request headers are larger than this server accepts";
+        send_problem(res, res.status, detail);
+      } catch (...) {
+        res.set_content(R"({"type":"about:blank","title":"error","detail":"error"})", "application/problem+json");
+      }
     });
     if (options.access_log)
       server.set_logger([](const httplib::Request& req, const httplib::Response& res) {
-        std::cerr << req.method << " " << req.path << " " << res.status << "\n";
+        std::cerr << req.method << " " << req.path.substr(0, 200) << " " << res.status << "\n";
       });
 
     // 4. The routes; then the web pages at / (files cannot escape web_dir: httplib rejects '..';

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "server/jobs/executor.hpp"
 #include "server/jobs/job_service.hpp"
@@ -20,8 +21,14 @@ struct ServerOptions {
   int workers = 1;                       // solver threads
   int http_threads = 16;
   std::string token;                     // bearer token for writes; required off 127.0.0.1
-  std::size_t max_body_bytes = 1 << 20;  // 413 past this
-  int max_event_streams = 8;             // concurrent SSE streams; 429 past this
+  std::vector<std::string> public_hosts; // Host names accepted besides loopback and the bound address
+  std::size_t max_body_bytes = 1 << 20;  // 413 past this (Content-Length, or as read when chunked)
+  std::size_t max_header_bytes = 32 * 1024;  // request line and headers; 431 past this
+  int max_headers = 100;                 // header lines; 431 past this
+  int header_timeout_seconds = 5;        // to send the request line and headers
+  int body_timeout_seconds = 10;         // to send the body
+  int answer_timeout_seconds = 30;       // to take the whole answer (event streams excepted)
+  int max_event_streams = 8;             // concurrent SSE streams, on threads of their own; 429 past this
   int max_sync_runs = 2;                 // concurrent POST /v1/run; 429 past this
   int keep_alive_seconds = 1;            // short, so stop() is quick (stack-notes 2.1)
   bool access_log = false;
@@ -33,6 +40,9 @@ struct ServerOptions {
 
 /// True for the addresses that need no token: 127.0.0.1, ::1, localhost.
 bool is_default_loopback(const std::string& host);
+
+/// The host name of a Host header ("127.0.0.1:8080" -> "127.0.0.1", "[::1]:80" -> "::1"), lower case.
+std::string host_header_name(const std::string& host_header);
 
 class App {
  public:

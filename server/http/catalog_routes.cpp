@@ -2,6 +2,7 @@
 #include <httplib.h>
 
 #include "engine/core/version.hpp"
+#include "server/http/guarded_server.hpp"
 #include "server/http/problem.hpp"
 #include "server/http/routes.hpp"
 #include "server/json/case_json.hpp"
@@ -30,8 +31,9 @@ json airfoils_json() {
 }
 }  // namespace
 
-void register_catalog_routes(httplib::Server& server, RouteContext& ctx) {
-  server.Get("/v1/health", [&ctx](const httplib::Request&, httplib::Response& res) {
+void register_catalog_routes(GuardedServer& server, RouteContext& ctx) {
+  server.Get("/v1/health", [&ctx, &server](const httplib::Request&, httplib::Response& res) {
+    const ConnectionCounts connections = server.counts();
     const jobs::ExecutorStatus ex = ctx.service->executor().status();
     const jobs::ServiceLimits& l = ctx.service->limits();
     json counts = json::object();
@@ -42,13 +44,19 @@ void register_catalog_routes(httplib::Server& server, RouteContext& ctx) {
                {"schema_version", ctx.service->store().database().schema_version()},
                {"jobs", counts},
                {"executor", {{"name", ex.name}, {"workers", ex.workers}, {"busy", ex.busy}}},
+               {"connections",
+                {{"open", connections.open},
+                 {"reading", connections.reading},
+                 {"event_streams", ctx.event_streams.load()}}},
                {"limits",
                 {{"max_body_bytes", ctx.options->max_body_bytes},
                  {"max_queued", l.max_queued},
                  {"max_mesh_nodes", l.max_mesh_nodes},
                  {"max_tbar_end", l.max_tbar_end},
                  {"max_sync_tbar_end", l.max_sync_tbar_end},
-                 {"max_event_streams", ctx.options->max_event_streams}}},
+                 {"max_event_streams", ctx.options->max_event_streams},
+                 {"max_header_bytes", ctx.options->max_header_bytes},
+                 {"max_reading_connections", server.limits().max_reading}}},
                {"scaling", has_scaling_routes()}});
   });
   server.Get("/v1/presets", [](const httplib::Request&, httplib::Response& res) {

@@ -9,9 +9,12 @@
 #include "engine/core/errors.hpp"
 #include "engine/simulation/run_result.hpp"
 #include "server/http/job_json.hpp"
+#include "server/jobs/result_files.hpp"
+#include "server/http/guarded_server.hpp"
 #include "server/http/problem.hpp"
 #include "server/http/routes.hpp"
 #include "server/json/case_json.hpp"
+#include "server/json/json_text.hpp"
 
 namespace flutterlab::http {
 using nlohmann::json;
@@ -92,6 +95,15 @@ void submit(const httplib::Request& req, httplib::Response& res, RouteContext& c
   }
   const simulation::Case c = server::case_from_json(doc);  // InvalidInput -> 422 (exception handler)
   jobs::Submission s = ctx.service->submit(c, key);
+  std::string cached_text;
+  if (s.outcome == store::InsertOutcome::cached) {
+    try {
+      cached_text = ctx.service->result_text(*s.job);
+    } catch (const jobs::ResultLost&) {
+      s = ctx.service->submit(c, key);  // the result went since the check: the case is queued again
+      if (s.outcome == store::InsertOutcome::cached) cached_text = ctx.service->result_text(*s.job);
+    }
+  }
   switch (s.outcome) {
     case store::InsertOutcome::queue_full:
       res.set_header("Retry-After", "10");
@@ -110,7 +122,7 @@ void submit(const httplib::Request& req, httplib::Response& res, RouteContext& c
     case store::InsertOutcome::cached: {
       res.set_header("Location", "/v1/jobs/" + std::to_string(s.job->id));
       json body = job_json(*s.job);
-      body["result"] = json::parse(ctx.service->result_text(*s.job));
+      body["result"] = json::parse(cached_text);
       return send_json(res, 200, body);
     }
   }
@@ -171,7 +183,13 @@ void result(const httplib::Request& req, httplib::Response& res, RouteContext& c
     if (j->error) detail += ": " + j->error->message;
     return send_problem(res, 409, detail + "; a result exists only for succeeded jobs", "");
   }
-  const std::string text = ctx.service->result_text(*j);
+  std::string text;
+  try {
+    text = ctx.service->result_text(*j);
+  } catch (const jobs::ResultLost& e) {
+    return send_problem(res, 409, "job " + std::to_string(id) + " failed: its stored result was lost (" + e.what() +
+                                      "); submit the case again to compute it");
+  }
   res.set_header("Flutterlab-Cached", j->cached ? "true" : "false");
   if (wants_csv(req)) {
     const std::string table = req.has_param("table") ? req.get_param_value("table") : "";
@@ -200,23 +218,28 @@ void events(const httplib::Request& req, httplib::Response& res, RouteContext& c
     res.set_header("Retry-After", "5");
     return send_problem(res, 429, "too many event streams open; retry later or poll GET /v1/jobs/{id}");
   }
+  // The slot is held by the stream's state, made once (a temporary copy would give it back at once:
+  // the cap was never applied while it was).
   struct Stream {
+    explicit Stream(RouteContext* c, JobId j) : ctx(c), id(j) {}
+    Stream(const Stream&) = delete;
+    ~Stream() { ctx->event_streams.fetch_sub(1); }
     RouteContext* ctx;
     JobId id;
     std::string last;  // the last progress payload sent
     long sequence = 0;
     std::chrono::steady_clock::time_point last_write = std::chrono::steady_clock::now();
     std::uint64_t generation = 0;
-    ~Stream() { ctx->event_streams.fetch_sub(1); }
   };
-  auto stream = std::make_shared<Stream>(Stream{&ctx, id, "", 0, std::chrono::steady_clock::now(), 0});
+  auto stream = std::make_shared<Stream>(&ctx, id);
+  GuardedServer::enter_streaming();  // a thread of the streams' own share, with no answer deadline
   res.set_header("Cache-Control", "no-cache");
   res.set_chunked_content_provider("text/event-stream", [stream](std::size_t, httplib::DataSink& sink) {
     try {
       if (!sink.is_writable()) return false;
       auto write = [&](const std::string& event, const json& data) {
         const std::string text = "id: " + std::to_string(++stream->sequence) + "\nevent: " + event +
-                                 "\ndata: " + data.dump() + "\n\n";
+                                 "\ndata: " + server::to_json_text(data) + "\n\n";
         stream->last_write = std::chrono::steady_clock::now();
         return sink.write(text.data(), text.size());
       };
@@ -229,7 +252,7 @@ void events(const httplib::Request& req, httplib::Response& res, RouteContext& c
         return true;
       }
       json p = {{"id", j->id}, {"state", doc["state"]}, {"progress", doc["progress"]}};
-      const std::string payload = p.dump();
+      const std::string payload = server::to_json_text(p);
       if (payload != stream->last) {
         stream->last = payload;
         if (!write("progress", p)) return false;
@@ -250,7 +273,7 @@ void events(const httplib::Request& req, httplib::Response& res, RouteContext& c
 
 }  // namespace
 
-void register_job_routes(httplib::Server& server, RouteContext& ctx) {
+void register_job_routes(GuardedServer& server, RouteContext& ctx) {
   server.Post("/v1/jobs", [&ctx](const httplib::Request& req, httplib::Response& res) { submit(req, res, ctx); });
   server.Get("/v1/jobs", [&ctx](const httplib::Request& req, httplib::Response& res) { list(req, res, ctx); });
   server.Get(job_id_pattern, [&ctx](const httplib::Request& req, httplib::Response& res) {

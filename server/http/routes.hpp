@@ -8,11 +8,8 @@
 #include "server/http/app.hpp"
 #include "server/jobs/job_service.hpp"
 
-namespace httplib {
-class Server;
-}
-
 namespace flutterlab::http {
+class GuardedServer;
 
 /// One route as the contract names it: method and OpenAPI path template ("/v1/jobs/{id}").
 struct RouteInfo {
@@ -32,10 +29,10 @@ struct RouteContext {
   std::atomic<int> sync_runs{0};
 };
 
-void register_job_routes(httplib::Server& server, RouteContext& ctx);
-void register_catalog_routes(httplib::Server& server, RouteContext& ctx);
-void register_run_routes(httplib::Server& server, RouteContext& ctx);
-void register_scaling_routes(httplib::Server& server, RouteContext& ctx);
+void register_job_routes(GuardedServer& server, RouteContext& ctx);
+void register_catalog_routes(GuardedServer& server, RouteContext& ctx);
+void register_run_routes(GuardedServer& server, RouteContext& ctx);
+void register_scaling_routes(GuardedServer& server, RouteContext& ctx);
 /// Whether this build has the scaling routes (server/json/scaling_json.hpp present).
 bool has_scaling_routes();
 

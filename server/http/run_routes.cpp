@@ -7,6 +7,7 @@
 
 #include "engine/core/errors.hpp"
 #include "engine/simulation/case_fields.hpp"
+#include "server/http/guarded_server.hpp"
 #include "server/http/problem.hpp"
 #include "server/http/routes.hpp"
 #include "server/json/case_json.hpp"
@@ -23,7 +24,7 @@ struct SyncSlot {
 };
 }  // namespace
 
-void register_run_routes(httplib::Server& server, RouteContext& ctx) {
+void register_run_routes(GuardedServer& server, RouteContext& ctx) {
   server.Post("/v1/run", [&ctx](const httplib::Request& req, httplib::Response& res) {
     json doc;
     if (!parse_json_body(req, res, doc)) return;

@@ -2,6 +2,7 @@
 // synchronously (server/json/scaling_json.hpp). Built only when that header is in the tree.
 #include <httplib.h>
 
+#include "server/http/guarded_server.hpp"
 #include "server/http/problem.hpp"
 #include "server/http/routes.hpp"
 
@@ -17,7 +18,7 @@ using nlohmann::json;
 
 bool has_scaling_routes() { return FLUTTERLAB_HAS_SCALING != 0; }
 
-void register_scaling_routes([[maybe_unused]] httplib::Server& server, [[maybe_unused]] RouteContext& ctx) {
+void register_scaling_routes([[maybe_unused]] GuardedServer& server, [[maybe_unused]] RouteContext& ctx) {
 #if FLUTTERLAB_HAS_SCALING
   server.Get("/v1/scaling", [](const httplib::Request&, httplib::Response& res) {
     send_json(res, 200, {{"operations", server::scaling_operations()}});

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "server/json/case_json.hpp"
+#include "server/json/json_text.hpp"
 #include "server/json/result_json.hpp"
 
 namespace flutterlab::jobs {
@@ -46,7 +47,7 @@ bool owner_is_alive(const std::string& owner) {
 
 std::string run_to_result_text(const JobRunner& runner, const simulation::Case& c, const RunControl& control) {
   const simulation::RunResult r = runner(c, control);
-  return server::result_to_json(r, c).dump();
+  return server::to_json_text(server::result_to_json(r, c));
 }
 
 }  // namespace flutterlab::jobs

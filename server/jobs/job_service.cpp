@@ -50,6 +50,7 @@ Submission JobService::submit(const simulation::Case& c, const std::optional<std
   job.input_hash = case_input_hash(job.case_json, engine_version);
   job.idempotency_key = idempotency_key;
   job.max_queued = limits_.max_queued;
+  find_intact_result(store_, data_dir_, job.input_hash);  // a damaged cached result leaves the cache here
   store::InsertResult r = store_.insert(job);
   if (r.outcome == store::InsertOutcome::created) executor_.job_queued();
   if (r.outcome == store::InsertOutcome::created || r.outcome == store::InsertOutcome::cached) events_.notify();
@@ -63,9 +64,17 @@ store::CancelOutcome JobService::cancel(store::JobId id) {
   return o;
 }
 
-std::string JobService::result_text(const store::JobRecord& job) const {
-  if (!job.result_path) throw std::runtime_error("job " + std::to_string(job.id) + " has no result");
-  return read_file(data_dir_ / *job.result_path);
+std::string JobService::result_text(const store::JobRecord& job) {
+  if (!job.result_path) throw ResultLost("no result file is recorded");
+  const std::optional<store::ResultEntry> entry = store_.result_entry(job.input_hash);
+  const std::optional<std::string> sha256 = entry && entry->path == *job.result_path ? entry->sha256 : std::nullopt;
+  try {
+    return read_result(data_dir_, *job.result_path, sha256);
+  } catch (const ResultLost& e) {
+    store_.forget_result(job.input_hash, e.what());
+    events_.notify();
+    throw;
+  }
 }
 
 }  // namespace flutterlab::jobs

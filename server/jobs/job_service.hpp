@@ -45,8 +45,10 @@ class JobService {
   store::JobPage list(std::optional<store::JobState> state, std::optional<store::JobId> before, int limit) {
     return store_.list(state, before, limit);
   }
-  /// The stored result document of a succeeded job; throws std::runtime_error when unreadable.
-  std::string result_text(const store::JobRecord& job) const;
+  /// The stored result document of a succeeded job, checked against its SHA-256. A missing or
+  /// altered file throws ResultLost, after the job (and every job of that case) was failed saying
+  /// so and the case left the cache.
+  std::string result_text(const store::JobRecord& job);
 
   const ServiceLimits& limits() const { return limits_; }
   store::JobStore& store() { return store_; }

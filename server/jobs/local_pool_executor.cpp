@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "engine/core/version.hpp"
 #include "server/jobs/result_files.hpp"
@@ -90,10 +91,31 @@ void LocalPoolExecutor::worker_loop() {
       continue;
     }
     ctx_.events->notify();
-    run_one(claim->job);
+    run_one(claim->job);  // catches everything: no error of a job or of the store ends the worker
     ctx_.events->notify();
   }
 }
+
+namespace {
+/// Runs a write of the job's end until the store takes it: a full disk or a locked database must
+/// not end the worker (nor the process), and the job must not be left without an end while the
+/// store can still be written. Gives up after about 6 s; the job's lease then runs out and
+/// recovery hands it to the queue again.
+void record_end(const std::function<void()>& write, JobId id) {
+  for (int attempt = 1;; ++attempt) {
+    try {
+      write();
+      return;
+    } catch (const std::exception& e) {
+      if (attempt == 6) {
+        std::cerr << "flutterlab: job " << id << ": the store did not take the job's end: " << e.what() << "\n";
+        return;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200 * attempt));
+  }
+}
+}  // namespace
 
 void LocalPoolExecutor::run_one(const JobRecord& job) {
   auto running = std::make_shared<Running>();
@@ -103,51 +125,69 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
     if (stopping_) running->stop = true;
   }
   if (job.cancel_requested) running->canceled_by_user = true, running->stop = true;
-  auto forget = [&] {
-    std::lock_guard lock(mutex_);
-    running_.erase(job.id);
+  auto fail = [&](const JobError& error) {
+    record_end([&] { ctx_.store->complete_failed(job.id, ctx_.owner, error); }, job.id);
   };
   try {
-    // A case computed since this job was queued: take the stored result.
-    if (std::optional<std::string> path = ctx_.store->cached_result(job.input_hash);
-        path && std::filesystem::exists(ctx_.data_dir / *path)) {
-      ctx_.store->complete_succeeded(job.id, ctx_.owner, *path, true, engine_version);
-      forget();
-      return;
+    // A case computed since this job was queued: take the stored result (when its file is whole).
+    if (const std::optional<store::ResultEntry> r = find_intact_result(*ctx_.store, ctx_.data_dir, job.input_hash)) {
+      record_end([&] { ctx_.store->complete_succeeded(job.id, ctx_.owner, r->path, true, engine_version, r->sha256); },
+                 job.id);
+    } else {
+      const simulation::Case c = server::case_from_json(nlohmann::json::parse(job.case_json));
+      RunControl control;
+      control.cancel = &running->stop;
+      auto last_write = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+      control.on_progress = [&](const Progress& p) {
+        const auto now = std::chrono::steady_clock::now();
+        if (p.fraction < 1.0 && now - last_write < std::chrono::milliseconds(100)) return;
+        last_write = now;
+        store::ProgressUpdate u{p.fraction, p.stage, std::nullopt, std::nullopt};
+        if (std::isfinite(p.tbar)) u.tbar = p.tbar;
+        if (p.iteration >= 0) u.iteration = p.iteration;
+        bool cancel = false;
+        try {
+          const bool mine = ctx_.store->record_progress(job.id, ctx_.owner, u, ctx_.lease_seconds, cancel);
+          if (cancel) running->canceled_by_user = true;
+          if (cancel || !mine) running->stop = true;
+        } catch (const std::exception& e) {
+          // Progress is advisory: a store that cannot take it now (a full disk) does not stop the run.
+          std::cerr << "flutterlab: job " << job.id << ": progress not recorded: " << e.what() << "\n";
+        }
+        ctx_.events->notify();
+      };
+      const std::string text = run_to_result_text(ctx_.runner, c, control);
+      StoredFile f;
+      try {
+        f = write_result(ctx_.data_dir, job.input_hash, text);  // 1. the file, whole
+      } catch (const std::exception& e) {
+        fail(JobError{"storage", std::string("the result could not be stored: ") + e.what(), ""});
+        forget(job.id);
+        return;
+      }
+      record_end([&] {  // 2. the row
+        ctx_.store->complete_succeeded(job.id, ctx_.owner, f.relative_path, false, engine_version, f.sha256);
+      }, job.id);
     }
-    const simulation::Case c = server::case_from_json(nlohmann::json::parse(job.case_json));
-    RunControl control;
-    control.cancel = &running->stop;
-    auto last_write = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-    control.on_progress = [&](const Progress& p) {
-      const auto now = std::chrono::steady_clock::now();
-      if (p.fraction < 1.0 && now - last_write < std::chrono::milliseconds(100)) return;
-      last_write = now;
-      store::ProgressUpdate u{p.fraction, p.stage, std::nullopt, std::nullopt};
-      if (std::isfinite(p.tbar)) u.tbar = p.tbar;
-      if (p.iteration >= 0) u.iteration = p.iteration;
-      bool cancel = false;
-      const bool mine = ctx_.store->record_progress(job.id, ctx_.owner, u, ctx_.lease_seconds, cancel);
-      if (cancel) running->canceled_by_user = true;
-      if (cancel || !mine) running->stop = true;
-      ctx_.events->notify();
-    };
-    const std::string text = run_to_result_text(ctx_.runner, c, control);
-    const std::string relative = result_relative_path(job.input_hash);
-    write_file_atomically(ctx_.data_dir / relative, text);  // 1. the file, whole
-    ctx_.store->complete_succeeded(job.id, ctx_.owner, relative, false, engine_version);  // 2. the row
   } catch (const Cancelled&) {
-    if (running->canceled_by_user) ctx_.store->complete_canceled(job.id, ctx_.owner);
-    else ctx_.store->release(job.id, ctx_.owner);  // shutting down: run it again next time
+    if (running->canceled_by_user) record_end([&] { ctx_.store->complete_canceled(job.id, ctx_.owner); }, job.id);
+    else record_end([&] { ctx_.store->release(job.id, ctx_.owner); }, job.id);  // shutting down: run it again
   } catch (const InvalidInput& e) {
     const InputError first = e.errors().empty() ? InputError{} : e.errors().front();
-    ctx_.store->complete_failed(job.id, ctx_.owner, JobError{"input", e.what(), first.field});
+    fail(JobError{"input", e.what(), first.field});
   } catch (const DivergenceError& e) {
-    ctx_.store->complete_failed(job.id, ctx_.owner, JobError{"divergence", e.what(), ""});
+    fail(JobError{"divergence", e.what(), ""});
   } catch (const std::exception& e) {
-    ctx_.store->complete_failed(job.id, ctx_.owner, JobError{"internal", e.what(), ""});
+    fail(JobError{"internal", e.what(), ""});
+  } catch (...) {
+    fail(JobError{"internal", "unknown error", ""});
   }
-  forget();
+  forget(job.id);
+}
+
+void LocalPoolExecutor::forget(JobId id) {
+  std::lock_guard lock(mutex_);
+  running_.erase(id);
 }
 
 void LocalPoolExecutor::housekeeping_loop() {

@@ -34,6 +34,7 @@ class LocalPoolExecutor final : public Executor {
   void worker_loop();
   void housekeeping_loop();
   void run_one(const store::JobRecord& job);
+  void forget(store::JobId id);
 
   ExecutorContext ctx_;
   int n_workers_;

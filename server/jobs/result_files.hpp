@@ -1,19 +1,53 @@
 #pragma once
 // Result files under the data folder: results/<hash[0:2]>/<hash>.json. Written once, atomically:
 // a temporary file, fsync, rename, fsync of the folder; only then is the database row committed,
-// so a crash leaves either no result or a whole one (stack-notes 2.2).
+// so a crash leaves either no result or a whole one (stack-notes 2.2). A write that fails (no
+// space, no permission) removes its temporary file. Each result's SHA-256 goes into its row and is
+// checked on every read: a file that is missing or altered is never served (ResultLost).
 #include <filesystem>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
+#include "server/store/job_store.hpp"
+
 namespace flutterlab::jobs {
+
+/// A stored result that can no longer be read as it was written; what() says why.
+class ResultLost : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// The path of a hash's result, relative to the data folder.
 std::string result_relative_path(const std::string& input_hash);
 
-/// Writes `text` to data_dir / relative atomically. Throws std::runtime_error on an I/O error.
+/// Writes `text` to `path` atomically. Throws std::runtime_error naming the system's reason on an
+/// I/O error, after removing the temporary file.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 /// The whole file; throws std::runtime_error when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
+
+struct StoredFile {
+  std::string relative_path;  // to the data folder
+  std::string sha256;
+};
+
+/// Writes the result document of `input_hash` (write_file_atomically) and returns where and its SHA-256.
+StoredFile write_result(const std::filesystem::path& data_dir, const std::string& input_hash, const std::string& text);
+
+/// The result at `relative_path`, checked against `sha256` when one is recorded. Throws ResultLost.
+std::string read_result(const std::filesystem::path& data_dir, const std::string& relative_path,
+                        const std::optional<std::string>& sha256);
+
+/// The cached result of `input_hash` when its file is whole; a damaged or missing one is dropped
+/// from the cache (so the case is computed again) and nullopt returned.
+std::optional<store::ResultEntry> find_intact_result(store::JobStore& store, const std::filesystem::path& data_dir,
+                                                     const std::string& input_hash);
+
+/// Removes temporary files of result writes that no running process owns (a crash or a failed
+/// write left them). Returns how many.
+int remove_orphaned_temporaries(const std::filesystem::path& data_dir);
 
 }  // namespace flutterlab::jobs

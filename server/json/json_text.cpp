@@ -83,6 +83,7 @@ class StrictSax {
     return true;
   }
   bool fail(std::string field, std::string message) {
+    if (field.size() > 120) field = field.substr(0, 117) + "...";
     if (!failed_) {
       failed_ = true;
       field_ = std::move(field);

@@ -48,6 +48,11 @@ json number_or_null(opt x) { return x && std::isfinite(*x) ? json(*x) : json(nul
 // ------------------------------------------------------------------------------------------------
 // Strict reading of one JSON object: every key must be read by the parser (else "unknown field");
 // dimensional values are found by their unit tail and converted to SI.
+// Bounds on what one request may ask, so that no answer grows without limit: a list of altitudes
+// (or of any quantity) answers a block per value; a history answers several columns per sample.
+constexpr std::size_t max_quantity_values = 1000;
+constexpr std::size_t max_history_samples = 20000;
+
 class Fields {
  public:
   Fields(const json* obj, std::string path, Errors& errors)
@@ -130,6 +135,11 @@ class Fields {
       error(key, "must be an array of numbers");
       return std::nullopt;
     }
+    if (v.size() > max_history_samples) {
+      error(key, "has " + std::to_string(v.size()) + " samples; a request takes at most " +
+                     std::to_string(max_history_samples) + " (use output.history_stride to thin a history)");
+      return std::nullopt;
+    }
     std::vector<double> xs;
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) {
@@ -154,6 +164,11 @@ class Fields {
     std::vector<double> out;
     if (value->is_array()) {
       if (value->empty()) error(key, "must not be empty");
+      if (value->size() > max_quantity_values) {
+        error(key, "has " + std::to_string(value->size()) + " values; a request takes at most " +
+                       std::to_string(max_quantity_values) + " (the answer grows with each)");
+        return std::nullopt;
+      }
       for (std::size_t i = 0; i < value->size(); ++i) {
         const opt x = checked_number(key + "[" + std::to_string(i) + "]", (*value)[i], sign);
         if (!x) return std::nullopt;

@@ -133,9 +133,8 @@ void SlurmExecutor::submit(const store::JobRecord& job) {
     std::vector<std::string> documents;
     for (const simulation::Case& p : points) {
       const std::string hash = case_input_hash(server::canonical_case_text(p), engine_version);
-      const std::optional<std::string> cached = ctx_.store->cached_result(hash);
-      if (cached && fs::exists(ctx_.data_dir / *cached)) {
-        point_rows.push_back({{"cached", *cached}, {"hash", hash}});
+      if (const std::optional<store::ResultEntry> cached = find_intact_result(*ctx_.store, ctx_.data_dir, hash)) {
+        point_rows.push_back({{"cached", cached->path}, {"hash", hash}});
       } else {
         point_rows.push_back({{"task", static_cast<int>(documents.size())}, {"hash", hash}});
         documents.push_back(server::case_to_json(p).dump());
@@ -258,23 +257,15 @@ void SlurmExecutor::follow(JobId id) {
       results.push_back(server::result_from_json(json::parse(text)));
       if (!row.contains("cached")) {
         const std::string hash = row.at("hash").get<std::string>();
-        const std::string relative = result_relative_path(hash);
-        if (!fs::exists(ctx_.data_dir / relative)) write_file_atomically(ctx_.data_dir / relative, text);
-        store::Database& db = ctx_.store->database();
-        std::lock_guard db_lock(db.mutex());
-        db.prepare("INSERT OR IGNORE INTO results (input_hash, path, engine_version, job_id, created_at) "
-                   "VALUES (?1, ?2, ?3, NULL, ?4)")
-            .bind(1, hash)
-            .bind(2, relative)
-            .bind(3, engine_version)
-            .bind(4, store::unix_now())
-            .run();
+        if (!find_intact_result(*ctx_.store, ctx_.data_dir, hash)) {
+          const StoredFile f = write_result(ctx_.data_dir, hash, text);
+          ctx_.store->record_result(hash, f.relative_path, f.sha256, engine_version);
+        }
       }
     }
     const simulation::RunResult gathered = analysis::gather_points(c, results);
-    const std::string relative = result_relative_path(job->input_hash);
-    write_file_atomically(ctx_.data_dir / relative, server::result_to_json(gathered, c).dump());
-    ctx_.store->complete_succeeded(id, ctx_.owner, relative, false, engine_version);
+    const StoredFile f = write_result(ctx_.data_dir, job->input_hash, server::result_to_json(gathered, c).dump());
+    ctx_.store->complete_succeeded(id, ctx_.owner, f.relative_path, false, engine_version, f.sha256);
     finish_row(id);
     ctx_.events->notify();
   } catch (const std::exception& e) {

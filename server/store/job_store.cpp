@@ -98,6 +98,13 @@ InsertResult JobStore::insert(const NewJob& job) {
     }
   }
   const std::optional<std::string> cached = cached_result(job.input_hash);
+  if (cached && !job.idempotency_key) {
+    // One cached job per case: repeated submissions of a computed case do not grow the table.
+    Statement s = db_.prepare(select_jobs(
+        "WHERE input_hash = ?1 AND cached = 1 AND state = 'succeeded' AND result_path = ?2 ORDER BY id DESC LIMIT 1"));
+    s.bind(1, job.input_hash).bind(2, *cached);
+    if (s.step()) return {InsertOutcome::cached, read_job(s)};
+  }
   if (!cached) {
     Statement s = db_.prepare("SELECT count(*) FROM jobs WHERE state = 'queued'");
     s.step();
@@ -205,7 +212,7 @@ std::vector<JobId> JobStore::renew_leases(const std::string& owner, double lease
 }
 
 bool JobStore::complete_succeeded(JobId id, const std::string& owner, const std::string& result_path, bool cached,
-                                  const std::string& engine_version) {
+                                  const std::string& engine_version, const std::optional<std::string>& sha256) {
   std::lock_guard lock(db_.mutex());
   WriteTransaction tx(db_);
   const double now = unix_now();
@@ -218,13 +225,14 @@ bool JobStore::complete_succeeded(JobId id, const std::string& owner, const std:
   const std::string hash = s.column_text(0);
   s.run();
   db_.prepare(
-         "INSERT INTO results (input_hash, path, engine_version, job_id, created_at) VALUES (?1, ?2, ?3, ?4, ?5) "
-         "ON CONFLICT (input_hash) DO NOTHING")
+         "INSERT INTO results (input_hash, path, engine_version, job_id, created_at, sha256) "
+         "VALUES (?1, ?2, ?3, ?4, ?5, ?6) ON CONFLICT (input_hash) DO NOTHING")
       .bind(1, hash)
       .bind(2, result_path)
       .bind(3, engine_version)
       .bind(4, id)
       .bind(5, now)
+      .bind(6, sha256)
       .run();
   log_transition(id, JobState::succeeded, cached ? "cached" : "");
   tx.commit();
@@ -351,6 +359,46 @@ std::optional<std::string> JobStore::cached_result(const std::string& input_hash
   s.bind(1, input_hash);
   if (!s.step()) return std::nullopt;
   return s.column_text(0);
+}
+
+std::optional<ResultEntry> JobStore::result_entry(const std::string& input_hash) {
+  std::lock_guard lock(db_.mutex());
+  Statement s = db_.prepare("SELECT path, sha256, job_id FROM results WHERE input_hash = ?1");
+  s.bind(1, input_hash);
+  if (!s.step()) return std::nullopt;
+  return ResultEntry{s.column_text(0), s.column_optional_text(1), s.column_optional_int(2)};
+}
+
+void JobStore::record_result(const std::string& input_hash, const std::string& path, const std::string& sha256,
+                             const std::string& engine_version) {
+  std::lock_guard lock(db_.mutex());
+  WriteTransaction tx(db_);
+  db_.prepare("INSERT OR IGNORE INTO results (input_hash, path, engine_version, job_id, created_at, sha256) "
+              "VALUES (?1, ?2, ?3, NULL, ?4, ?5)")
+      .bind(1, input_hash)
+      .bind(2, path)
+      .bind(3, engine_version)
+      .bind(4, unix_now())
+      .bind(5, sha256)
+      .run();
+  tx.commit();
+}
+
+void JobStore::forget_result(const std::string& input_hash, const std::string& why) {
+  std::lock_guard lock(db_.mutex());
+  WriteTransaction tx(db_);
+  const std::string message = "the stored result was lost: " + why + "; submit the case again to compute it";
+  std::vector<JobId> ids;
+  {
+    Statement s = db_.prepare(
+        "UPDATE jobs SET state = 'failed', error_kind = 'storage', error_message = ?2, error_field = '', "
+        "result_path = NULL WHERE input_hash = ?1 AND state = 'succeeded' RETURNING id");
+    s.bind(1, input_hash).bind(2, message);
+    while (s.step()) ids.push_back(s.column_int(0));
+  }
+  for (JobId id : ids) log_transition(id, JobState::failed, "storage: " + why);
+  db_.prepare("DELETE FROM results WHERE input_hash = ?1").bind(1, input_hash).run();
+  tx.commit();
 }
 
 int JobStore::transitions_into(JobId id, JobState state) {

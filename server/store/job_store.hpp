@@ -83,6 +83,13 @@ struct ProgressUpdate {
   std::optional<std::int64_t> iteration;
 };
 
+/// A computed result in the cache.
+struct ResultEntry {
+  std::string path;                   // relative to the data folder
+  std::optional<std::string> sha256;  // of the file as written (absent for results stored before 003)
+  std::optional<JobId> job_id;        // the job that computed it
+};
+
 enum class CancelOutcome { canceled, requested, already_terminal, not_found };
 
 struct JobPage {
@@ -112,7 +119,7 @@ class JobStore {
 
   /// The job succeeded: records the result file in the cache (first writer wins) and the job.
   bool complete_succeeded(JobId id, const std::string& owner, const std::string& result_path, bool cached,
-                          const std::string& engine_version);
+                          const std::string& engine_version, const std::optional<std::string>& sha256);
   bool complete_failed(JobId id, const std::string& owner, const JobError& error);
   bool complete_canceled(JobId id, const std::string& owner);
   /// Hands a running job back to the queue without counting the attempt (graceful shutdown).
@@ -126,6 +133,13 @@ class JobStore {
 
   /// The result file of an input hash, when it was computed before.
   std::optional<std::string> cached_result(const std::string& input_hash);
+  std::optional<ResultEntry> result_entry(const std::string& input_hash);
+  /// Records a result into the cache (first writer wins), e.g. a point of a cluster array.
+  void record_result(const std::string& input_hash, const std::string& path, const std::string& sha256,
+                     const std::string& engine_version);
+  /// The result of `input_hash` was found damaged or missing (`why`): it leaves the cache, so the
+  /// case is computed again, and every succeeded job that pointed to it fails saying so.
+  void forget_result(const std::string& input_hash, const std::string& why);
 
   /// The number of transitions into `state` recorded for a job (the exactly-once checks).
   int transitions_into(JobId id, JobState state);

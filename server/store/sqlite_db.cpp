@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <filesystem>
 #include <utility>
 #include <vector>
 
@@ -25,8 +26,50 @@ const Migration migrations[] = {
 
 }  // namespace
 
+namespace {
+/// A store that does not exist yet is made under a temporary name, migrated, and only then moved
+/// into place, so that the file at `path` is either absent or a whole store: an empty or damaged
+/// file there is refused at start (open_existing) instead of being taken for a new store.
+void create_store(const std::string& path) {
+  const std::string tmp = path + ".new";
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) std::filesystem::remove(tmp + suffix);
+  { Database fresh(tmp, Database::create_new); }  // closing checkpoints the WAL into the file
+  std::filesystem::rename(tmp, path);
+}
+}  // namespace
+
 Database::Database(const std::string& path) {
-  const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) create_store(path);
+  if (std::filesystem::file_size(path, ec) == 0 && !ec)
+    throw DatabaseError("the job store " + path +
+                        " exists but is empty (0 bytes): the jobs it held are gone, or it was never written. "
+                        "Move it away to start a new store, or put back a copy of it");
+  open(path, SQLITE_OPEN_READWRITE);
+  // A file that is not a store of ours, or a damaged one, is refused with the reason.
+  try {
+    Statement check(*this, "PRAGMA quick_check");
+    const std::string verdict = check.step() ? check.column_text(0) : std::string("no answer");
+    if (verdict != "ok") throw DatabaseError(verdict);
+    Statement tables(*this, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'jobs'");
+    if (!tables.step() || tables.column_int(0) != 1 || schema_version() < 1)
+      throw DatabaseError("it has no jobs table (not a flutterlab store)");
+  } catch (const DatabaseError& e) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw DatabaseError("the job store " + path + " cannot be used: " + e.what() +
+                        ". Move it away to start a new store, or put back a copy of it");
+  }
+  apply_migrations();
+}
+
+Database::Database(const std::string& path, CreateNew) {
+  open(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  apply_migrations();
+}
+
+void Database::open(const std::string& path, int open_flags) {
+  const int flags = open_flags | SQLITE_OPEN_FULLMUTEX;
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
@@ -38,7 +81,6 @@ Database::Database(const std::string& path) {
   exec("PRAGMA synchronous=NORMAL");
   exec("PRAGMA foreign_keys=ON");
   exec("PRAGMA journal_size_limit=67108864");
-  apply_migrations();
 }
 
 Database::~Database() { sqlite3_close(db_); }

@@ -25,8 +25,14 @@ class Statement;
 
 class Database {
  public:
-  /// Opens (creating) the file, applies the pragmas and then every pending migration.
+  /// Opens the store at `path`, applies the pragmas and then every pending migration. A path that
+  /// does not exist gets a new store; an existing file that is empty, damaged or not a store of
+  /// ours is refused (DatabaseError saying so), so that lost jobs are never replaced in silence.
   explicit Database(const std::string& path);
+  struct CreateNew {};
+  static constexpr CreateNew create_new{};
+  /// A new store at `path` (which must not exist), with every migration.
+  Database(const std::string& path, CreateNew);
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
@@ -43,6 +49,7 @@ class Database {
   sqlite3* handle() { return db_; }
 
  private:
+  void open(const std::string& path, int open_flags);
   void apply_migrations();
   sqlite3* db_ = nullptr;
   std::recursive_mutex mutex_;

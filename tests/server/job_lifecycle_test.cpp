@@ -100,12 +100,12 @@ TEST(JobLifecycle, CancelStopsARunningJobAndCancelsAQueuedOneAtOnce) {
   const json started = wait_for_job(c, running, [](const json& j) { return j["progress"]["fraction"] > 0.0; });
   ASSERT_EQ(started["state"], "running");
 
-  auto q = c.Post(("/v1/jobs/" + std::to_string(queued) + "/cancel").c_str());
+  auto q = c.Post(("/v1/jobs/" + std::to_string(queued) + "/cancel").c_str(), "{}", "application/json");
   ASSERT_EQ(q->status, 200) << q->body;
   EXPECT_EQ(json::parse(q->body)["state"], "canceled");
 
   const auto t0 = std::chrono::steady_clock::now();
-  auto r = c.Post(("/v1/jobs/" + std::to_string(running) + "/cancel").c_str());
+  auto r = c.Post(("/v1/jobs/" + std::to_string(running) + "/cancel").c_str(), "{}", "application/json");
   ASSERT_EQ(r->status, 202) << r->body;
   EXPECT_TRUE(json::parse(r->body)["cancel_requested"].get<bool>());
   const json done = wait_for_job(c, running, is_terminal_state, 5.0);
@@ -113,11 +113,11 @@ TEST(JobLifecycle, CancelStopsARunningJobAndCancelsAQueuedOneAtOnce) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2));  // not run to its end
   EXPECT_LT(done["progress"]["fraction"].get<double>(), 1.0);
 
-  auto again = c.Post(("/v1/jobs/" + std::to_string(running) + "/cancel").c_str());
+  auto again = c.Post(("/v1/jobs/" + std::to_string(running) + "/cancel").c_str(), "{}", "application/json");
   EXPECT_EQ(again->status, 409);
   auto result = c.Get(("/v1/jobs/" + std::to_string(running) + "/result").c_str());
   EXPECT_EQ(result->status, 409);
-  EXPECT_EQ(c.Post("/v1/jobs/999999/cancel")->status, 404);
+  EXPECT_EQ(c.Post("/v1/jobs/999999/cancel", "{}", "application/json")->status, 404);
 }
 
 TEST(JobLifecycle, ResubmittingAComputedCaseReturnsTheStoredResultMarkedCached) {

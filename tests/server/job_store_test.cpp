@@ -43,7 +43,7 @@ TEST(JobStore, EachQueuedJobIsClaimedByExactlyOneWorkerAcrossConnections) {
   for (JobId id : claimed) EXPECT_EQ(claimed.count(id), 1u) << id;
   EXPECT_EQ(a.count_by_state()["running"], 60);
   // Every numbered migration of server/store/migrations was applied (001 jobs, 002 cluster arrays).
-  EXPECT_EQ(a.database().schema_version(), 2);
+  EXPECT_EQ(a.database().schema_version(), 3);
   std::filesystem::remove_all(dir);
 }
 
@@ -53,7 +53,7 @@ TEST(JobStore, AWorkerWithoutTheLeaseCannotCompleteAndRecoveryRequeuesThenFails)
   const JobId id = s.insert(job_with("x")).job->id;
   auto c = s.claim_next("dead:1:1", 30);
   ASSERT_TRUE(c);
-  EXPECT_FALSE(s.complete_succeeded(id, "someone-else", "results/x.json", false, "v"));
+  EXPECT_FALSE(s.complete_succeeded(id, "someone-else", "results/x.json", false, "v", std::nullopt));
   EXPECT_FALSE(s.complete_failed(id, "someone-else", {"internal", "no", ""}));
   // The owner is gone: requeued (attempt 1 of 3), then claimed and lost twice more: failed.
   const auto dead = [](const std::string&) { return false; };
@@ -68,7 +68,7 @@ TEST(JobStore, AWorkerWithoutTheLeaseCannotCompleteAndRecoveryRequeuesThenFails)
   EXPECT_EQ(j->attempts, 3);
   ASSERT_TRUE(j->error);
   EXPECT_EQ(j->error->kind, "system");
-  EXPECT_FALSE(s.complete_succeeded(id, "dead:1:3", "results/x.json", false, "v"));  // a late finish is refused
+  EXPECT_FALSE(s.complete_succeeded(id, "dead:1:3", "results/x.json", false, "v", std::nullopt));  // a late finish is refused
   EXPECT_EQ(s.transitions_into(id, JobState::succeeded), 0);
   std::filesystem::remove_all(dir);
 }
@@ -78,11 +78,14 @@ TEST(JobStore, ACompletedResultIsCachedByInputHashAndQueueLimitHolds) {
   JobStore s(dir / "db.sqlite3");
   const JobId id = s.insert(job_with("same")).job->id;
   ASSERT_TRUE(s.claim_next("w", 30));
-  ASSERT_TRUE(s.complete_succeeded(id, "w", "results/sa/same.json", false, "v"));
+  ASSERT_TRUE(s.complete_succeeded(id, "w", "results/sa/same.json", false, "v", std::nullopt));
   const InsertResult again = s.insert(job_with("same"));
   EXPECT_EQ(again.outcome, InsertOutcome::cached);
   EXPECT_EQ(again.job->state, JobState::succeeded);
   EXPECT_EQ(again.job->result_path, "results/sa/same.json");
+  // Every later submission of the case answers with that one cached job: the table does not grow.
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(s.insert(job_with("same")).job->id, again.job->id);
+  EXPECT_EQ(s.count_by_state()["succeeded"], 2);
   NewJob limited = job_with("other");
   limited.max_queued = 1;
   EXPECT_EQ(s.insert(limited).outcome, InsertOutcome::created);

@@ -82,7 +82,7 @@ export async function listJobs({ state, limit } = {}) {
   return listOf(await request('GET', '/jobs' + (s ? `?${s}` : '')), 'jobs');
 }
 export function job(id) { return request('GET', `/jobs/${encodeURIComponent(id)}`); }
-export function cancelJob(id) { return request('POST', `/jobs/${encodeURIComponent(id)}/cancel`); }
+export function cancelJob(id) { return request('POST', `/jobs/${encodeURIComponent(id)}/cancel`, { body: {} }); }
 export function result(id) { return request('GET', `/jobs/${encodeURIComponent(id)}/result`); }
 export function resultCsv(id) {
   return request('GET', `/jobs/${encodeURIComponent(id)}/result`, { accept: 'text/csv' });
