@@ -25,6 +25,8 @@ endforeach()
 flutterlab_test_suite(scaling_tests unit DIRS scaling LIBS flutterlab_scaling)
 flutterlab_test_suite(server_tests api DIRS server LIBS flutterlab_server_lib)
 flutterlab_test_suite(validation_tests validation DIRS validation LIBS flutterlab_server_lib)
+# A hostile client against a real `flutterlab serve` (raw sockets; issue 15): label hostile, in the default suite.
+flutterlab_test_suite(hostile_tests hostile DIRS hostile LIBS flutterlab_server_lib)
 flutterlab_test_suite(slow_tests slow DIRS slow LIBS flutterlab_server_lib)
 
 # The CLI end to end: the executable on real documents (exit codes and JSON on stderr).
@@ -43,6 +45,10 @@ set_tests_properties(cli.scale_command PROPERTIES LABELS unit)
 add_executable(flutterlab_test_server server/test_server_main.cpp)
 target_include_directories(flutterlab_test_server PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(flutterlab_test_server PRIVATE flutterlab_server_lib flutterlab_warnings)
+if(TARGET hostile_tests)
+  add_dependencies(hostile_tests flutterlab)
+  target_compile_definitions(hostile_tests PRIVATE FLUTTERLAB_EXECUTABLE="$<TARGET_FILE:flutterlab>")
+endif()
 if(TARGET server_tests)
   add_dependencies(server_tests flutterlab_test_server flutterlab)
   target_compile_definitions(server_tests PRIVATE FLUTTERLAB_TEST_SERVER="$<TARGET_FILE:flutterlab_test_server>"

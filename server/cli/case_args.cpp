@@ -6,6 +6,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/simulation/case_fields.hpp"
 #include "server/json/case_json.hpp"
+#include "server/json/json_text.hpp"
 
 namespace flutterlab::cli {
 using nlohmann::json;
@@ -50,11 +51,7 @@ CaseArgs parse_case_args(const Args& args) {
     if (!in) throw InvalidInput("argv", "cannot read case file '" + *file + "'");
     std::stringstream text;
     text << in.rdbuf();
-    try {
-      out.document = json::parse(text.str());
-    } catch (const json::parse_error& e) {
-      throw InvalidInput("", "the case file is not valid JSON: " + std::string(e.what()));
-    }
+    out.document = server::parse_strict_json(text.str());  // MalformedDocument names where
   } else {
     throw InvalidInput("argv", "give a case file or --preset NAME");
   }

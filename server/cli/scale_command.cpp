@@ -12,6 +12,7 @@
 #include "server/cli/commands.hpp"
 #include "server/json/result_json.hpp"
 #include "server/json/scaling_json.hpp"
+#include "server/json/json_text.hpp"
 
 namespace flutterlab::cli {
 using nlohmann::json;
@@ -47,11 +48,7 @@ int scale_command(const Args& args) {
     }
     json request = json::object();
     if (text.find_first_not_of(" \t\r\n") != std::string::npos) {
-      try {
-        request = json::parse(text);
-      } catch (const json::parse_error& e) {
-        throw InvalidInput("", std::string("the request is not valid JSON: ") + e.what());
-      }
+      request = server::parse_strict_json(text);  // MalformedDocument names where
     }
     std::cout << server::handle_scaling(operation, request).dump(2) << "\n";
     return 0;

@@ -51,6 +51,9 @@ http::ServerOptions parse_serve_options(const Args& args) {
     else if (a == "--http-threads") o.http_threads = parse_int(a, value(), 2, 256);
     else if (a == "--access-log") o.access_log = true;
     else if (a == "--public-host") o.public_hosts.push_back(value());
+    else if (a == "--header-timeout") o.header_timeout_seconds = parse_int(a, value(), 1, 3600);
+    else if (a == "--body-timeout") o.body_timeout_seconds = parse_int(a, value(), 1, 3600);
+    else if (a == "--max-event-streams") o.max_event_streams = parse_int(a, value(), 1, 1024);
     else if (a == "--executor") {
       o.executor = value();
       if (o.executor != "local" && o.executor != "slurm") throw InvalidInput("argv", "--executor is local or slurm");

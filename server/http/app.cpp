@@ -257,10 +257,16 @@ struct App::Impl {
     server.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
       try {
         // What the connection's limits stopped (the read failed, httplib says 400).
-        if (const Connection* c = GuardedServer::current_connection()) {
+        if (Connection* c = GuardedServer::current_connection()) {
           if (c->header_budget_exceeded) res.status = 431, res.body.clear();
           else if (c->body_budget_exceeded) res.status = 413, res.body.clear();
           else if (c->timed_out) res.status = 408, res.body.clear();
+          // A request that could not be read leaves the connection at an unknown place: close it
+          // after the answer rather than read what follows as the next request.
+          if (c->phase == Phase::headers || c->phase == Phase::body) {
+            c->close_after_answer = true;
+            res.set_header("Connection", "close");
+          }
         }
         if (!res.body.empty()) return;  // a route already wrote its problem document
         std::string detail = status_title(res.status);

@@ -69,6 +69,13 @@ class GuardedStream final : public httplib::Stream {
     const std::size_t n = std::min(size, end_ - begin_);
     std::copy_n(buffer_.data() + begin_, n, ptr);
     begin_ += n;
+    if (c_.phase == Phase::headers) {  // httplib refuses a header line past 8,192 bytes as 400; say 431
+      for (std::size_t i = 0; i < n; ++i) {
+        if (ptr[i] == '\n') line_ = 0, ++lines_;
+        else ++line_;
+      }
+      if (line_ > 8192 && lines_ > 0) c_.header_budget_exceeded = true;  // the request line is httplib's 414
+    }
     return static_cast<ssize_t>(n);
   }
 
@@ -95,7 +102,10 @@ class GuardedStream final : public httplib::Stream {
   bool wait_for_request() {
     return begin_ < end_ || poll_one(c_.fd, POLLIN, wait_ms(c_.deadline, std::chrono::hours(1)));
   }
-  void reset_answer() { c_.answer_deadline = Clock::time_point::max(); }
+  void reset_answer() {
+    c_.answer_deadline = Clock::time_point::max();
+    line_ = lines_ = 0;
+  }
 
  private:
   /// Reads what the socket has, within the phase's budget and deadline. False on end of file,
@@ -130,6 +140,8 @@ class GuardedStream final : public httplib::Stream {
   std::chrono::milliseconds io_timeout_;
   std::array<char, 4096> buffer_{};
   std::size_t begin_ = 0, end_ = 0;
+  std::size_t line_ = 0;   // bytes of the header line being read
+  std::size_t lines_ = 0;  // lines read of this request
   bool eof_ = false;
 };
 

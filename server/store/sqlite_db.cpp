@@ -48,24 +48,34 @@ Database::Database(const std::string& path) {
   open(path, SQLITE_OPEN_READWRITE);
   // A file that is not a store of ours, or a damaged one, is refused with the reason.
   try {
+    exec("PRAGMA schema_version");  // the first read: 'file is not a database' here
     Statement check(*this, "PRAGMA quick_check");
     const std::string verdict = check.step() ? check.column_text(0) : std::string("no answer");
     if (verdict != "ok") throw DatabaseError(verdict);
     Statement tables(*this, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'jobs'");
     if (!tables.step() || tables.column_int(0) != 1 || schema_version() < 1)
       throw DatabaseError("it has no jobs table (not a flutterlab store)");
-  } catch (const DatabaseError& e) {
+  } catch (const std::exception& e) {
     sqlite3_close(db_);
     db_ = nullptr;
     throw DatabaseError("the job store " + path + " cannot be used: " + e.what() +
                         ". Move it away to start a new store, or put back a copy of it");
   }
+  configure();
   apply_migrations();
 }
 
 Database::Database(const std::string& path, CreateNew) {
   open(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  configure();
   apply_migrations();
+}
+
+void Database::configure() {
+  exec("PRAGMA journal_mode=WAL");
+  exec("PRAGMA synchronous=NORMAL");
+  exec("PRAGMA foreign_keys=ON");
+  exec("PRAGMA journal_size_limit=67108864");
 }
 
 void Database::open(const std::string& path, int open_flags) {
@@ -77,10 +87,6 @@ void Database::open(const std::string& path, int open_flags) {
     throw DatabaseError("cannot open " + path + ": " + message);
   }
   sqlite3_busy_timeout(db_, 5000);
-  exec("PRAGMA journal_mode=WAL");
-  exec("PRAGMA synchronous=NORMAL");
-  exec("PRAGMA foreign_keys=ON");
-  exec("PRAGMA journal_size_limit=67108864");
 }
 
 Database::~Database() { sqlite3_close(db_); }

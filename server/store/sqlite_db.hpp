@@ -50,6 +50,7 @@ class Database {
 
  private:
   void open(const std::string& path, int open_flags);
+  void configure();
   void apply_migrations();
   sqlite3* db_ = nullptr;
   std::recursive_mutex mutex_;
