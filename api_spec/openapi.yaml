@@ -11,6 +11,13 @@ info:
 
     Writes (POST) need `Authorization: Bearer <token>` when the server is bound to an address other than
     127.0.0.1, or whenever it was started with a token. The web pages are served at `/`.
+
+    Every request must name a host the server answers to (421 otherwise: no DNS rebinding), and every
+    POST must be `application/json` (415) from the same origin or from no browser page at all (403),
+    so that no other web page can submit or cancel jobs. Request headers are limited to 32 KiB and 100
+    lines (431), bodies to 1 MiB (413, checked against Content-Length before the body is read), and
+    each request must arrive within 5 s (headers) and 10 s (body) or its connection is closed; at
+    most 8 event streams are open at once (429 with Retry-After), on threads of their own.
   license:
     name: MIT
     identifier: MIT
@@ -42,6 +49,10 @@ paths:
                 type: string
         '404':
           $ref: '#/components/responses/NotFound'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/health:
     get:
       operationId: getHealth
@@ -56,6 +67,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/openapi.yaml:
     get:
       operationId: getOpenApi
@@ -70,6 +85,10 @@ paths:
             application/yaml:
               schema:
                 type: string
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/presets:
     get:
       operationId: listPresets
@@ -84,6 +103,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/PresetList'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/airfoils:
     get:
       operationId: listAirfoils
@@ -98,6 +121,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/AirfoilList'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/case-fields:
     get:
       operationId: listCaseFields
@@ -112,6 +139,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/CaseFieldList'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/jobs:
     post:
       operationId: submitJob
@@ -165,6 +196,12 @@ paths:
           $ref: '#/components/responses/TooManyRequests'
         '503':
           $ref: '#/components/responses/QueueFull'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
     get:
       operationId: listJobs
       summary: Jobs, newest first, optionally of one state; paged by `before`
@@ -196,6 +233,10 @@ paths:
                 $ref: '#/components/schemas/JobList'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/jobs/{id}:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -212,6 +253,10 @@ paths:
                 $ref: '#/components/schemas/JobWithCase'
         '404':
           $ref: '#/components/responses/NotFound'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/jobs/{id}/cancel:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -240,6 +285,14 @@ paths:
           $ref: '#/components/responses/NotFound'
         '409':
           $ref: '#/components/responses/Conflict'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/jobs/{id}/result:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -277,6 +330,10 @@ paths:
           $ref: '#/components/responses/NotAcceptable'
         '409':
           $ref: '#/components/responses/Conflict'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/jobs/{id}/events:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -306,6 +363,10 @@ paths:
           $ref: '#/components/responses/NotFound'
         '429':
           $ref: '#/components/responses/TooManyRequests'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/run:
     post:
       operationId: runSynchronously
@@ -336,6 +397,12 @@ paths:
           $ref: '#/components/responses/InvalidInput'
         '429':
           $ref: '#/components/responses/TooManyRequests'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/scaling:
     get:
       operationId: listScalingOperations
@@ -350,6 +417,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ScalingOperations'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/scaling/{operation}:
     post:
       operationId: scale
@@ -392,6 +463,12 @@ paths:
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/InvalidInput'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
 components:
   securitySchemes:
     bearer:
@@ -451,8 +528,36 @@ components:
                 timeline:
                   tbar_end: 10
   responses:
+    Forbidden:
+      description: >-
+        A write (POST) from another origin: the request's `Origin` is neither absent nor the server's
+        own (`http://` + the Host it was sent to). `field` is `Origin`.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    MisdirectedRequest:
+      description: >-
+        The `Host` header names a host this server does not answer to (DNS rebinding). Accepted are
+        localhost, 127.0.0.1, ::1, the bound address, the address connected to, and every
+        `--public-host`. `field` is `Host`.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    HeadersTooLarge:
+      description: >-
+        More than 100 header lines, a header line over 8,192 bytes, or more than 32 KiB of request line
+        and headers (`max_header_bytes` in /v1/health); the connection is closed after it
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
     BadRequest:
-      description: Malformed JSON or query parameters
+      description: >-
+        Malformed JSON (not JSON, nested deeper than 64 levels, a key twice, bytes after the document, a
+        number beyond a double; `field` names where), malformed query parameters, or a request that
+        could not be read (the connection is closed after it)
       content:
         application/problem+json:
           schema:
@@ -480,20 +585,29 @@ components:
           schema:
             $ref: '#/components/schemas/Problem'
     Conflict:
-      description: The job is not in a state that allows this (no result yet, already finished), or the
-        Idempotency-Key was used for another case
+      description: >-
+        The job is not in a state that allows this (no result yet, already finished), the
+        Idempotency-Key was used for another case, or the stored result was found missing or altered
+        (its SHA-256 is checked on every read): the job is then failed with error kind `storage`, and
+        submitting the case again computes it again
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
     ContentTooLarge:
-      description: The body is larger than the server accepts (max_body_bytes in /v1/health)
+      description: >-
+        The body is larger than the server accepts (max_body_bytes in /v1/health). An announced
+        Content-Length past it is answered before the body is read (also to `Expect: 100-continue`); a
+        chunked body is cut off once it passes it. The connection is closed after the answer.
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
     UnsupportedMediaType:
-      description: The body is not application/json
+      description: >-
+        Every POST (cancel included, whose body may be empty or `{}`) takes `Content-Type:
+        application/json`; `field` is `Content-Type`. A form or text/plain POST, which any web page can
+        send, is refused.
       content:
         application/problem+json:
           schema:
@@ -580,7 +694,7 @@ components:
       properties:
         kind:
           type: string
-          enum: [ input, divergence, system, internal ]
+          enum: [ input, divergence, storage, system, internal ]
         message:
           type: string
         field:
@@ -836,7 +950,7 @@ components:
             $ref: '#/components/schemas/CaseField'
     Health:
       type: object
-      required: [ status, engine_version, schema_version, jobs, executor, limits, scaling ]
+      required: [ status, engine_version, schema_version, jobs, executor, connections, limits, scaling ]
       properties:
         status:
           type: string
@@ -860,9 +974,21 @@ components:
               type: integer
             busy:
               type: integer
+        connections:
+          type: object
+          description: open HTTP connections, those waiting for or reading a request, and open event streams
+          required: [ open, reading, event_streams ]
+          properties:
+            open:
+              type: integer
+            reading:
+              type: integer
+            event_streams:
+              type: integer
         limits:
           type: object
-          required: [ max_body_bytes, max_queued, max_mesh_nodes, max_tbar_end, max_sync_tbar_end, max_event_streams ]
+          required: [ max_body_bytes, max_queued, max_mesh_nodes, max_tbar_end, max_sync_tbar_end, max_event_streams,
+                      max_header_bytes, max_reading_connections ]
           properties:
             max_body_bytes:
               type: integer
@@ -874,6 +1000,12 @@ components:
               type: number
             max_sync_tbar_end:
               type: number
+            max_header_bytes:
+              type: integer
+              description: request line and headers, bytes (431 past it)
+            max_reading_connections:
+              type: integer
+              description: connections that may wait for or read a request at once; past it the oldest is closed
             max_event_streams:
               type: integer
         scaling:
