@@ -128,6 +128,7 @@ class HostileClient : public ::testing::Test {
                                                         "--header-timeout", "1", "--body-timeout", "1"});
   }
   void TearDown() override {
+    if (tried_ > 0) std::cout << tried_ << " probes, each followed by a health check\n";
     server_.reset();
     std::filesystem::remove_all(dir_);
   }
@@ -163,6 +164,48 @@ class HostileClient : public ::testing::Test {
 };
 
 const std::string fig4 = R"({"preset": "fig4", "overrides": {"flow.aero_model": "theodorsen"}})";
+
+/// A job that runs for a while: an Euler steady run on the fine mesh that cannot reach its drop.
+long long submit_long_job(int port) {
+  httplib::Client c("127.0.0.1", port);
+  c.set_keep_alive(false);
+  const auto sub = c.Post("/v1/jobs",
+                          R"({"kind": "steady", "mesh": {"preset": "fine"}, "numerics": {"residual_drop_orders": 15, "max_iterations": 8000}, "flow": {"mach": 0.8}})",
+                          "application/json");
+  EXPECT_TRUE(sub && sub->status == 202) << (sub ? sub->body : "no answer");
+  return sub && sub->status == 202 ? json::parse(sub->body)["id"].get<long long>() : -1;
+}
+
+/// Opens `n` event streams on job `id`; returns the connections that got 200 and counts the 429s.
+std::vector<int> open_streams(int port, long long id, int n, int& refused) {
+  const std::string stream = request("GET", "/v1/jobs/" + std::to_string(id) + "/events");
+  std::vector<int> open;
+  for (int i = 0; i < n; ++i) {
+    const int fd = connect_to(port);
+    ::send(fd, stream.data(), stream.size(), MSG_NOSIGNAL);
+    // A stream answers 200 with chunks and stays open; past the cap, 429 with Retry-After.
+    std::string head;
+    char buf[4096];
+    const auto end = Clock::now() + std::chrono::seconds(5);
+    while (head.find("\r\n\r\n") == std::string::npos && Clock::now() < end) {
+      pollfd p{fd, POLLIN, 0};
+      if (::poll(&p, 1, 100) > 0) {
+        const ssize_t got = ::recv(fd, buf, sizeof buf, 0);
+        if (got <= 0) break;
+        head.append(buf, static_cast<std::size_t>(got));
+      }
+    }
+    if (head.rfind("HTTP/1.1 200", 0) == 0) {
+      open.push_back(fd);
+    } else {
+      EXPECT_EQ(head.substr(0, 12), "HTTP/1.1 429") << head.substr(0, 200);
+      EXPECT_NE(head.find("Retry-After"), std::string::npos);
+      ++refused;
+      ::close(fd);
+    }
+  }
+  return open;
+}
 
 }  // namespace
 
@@ -303,7 +346,13 @@ TEST_F(HostileClient, OversizedRequestsAreRefusedBeforeTheyAreRead) {
 }
 
 TEST_F(HostileClient, SlowClientsAreClosedAndCannotStarveHealth) {
-  // 40 connections: half send nothing, half send their headers a byte every 100 ms.
+  // Every cap at once: the 8 event streams open on a running job, and 40 connections of which
+  // half send nothing and half send their headers a byte every 100 ms.
+  const long long job = submit_long_job(server_->port());
+  int refused = 0;
+  std::vector<int> streams = open_streams(server_->port(), job, 9, refused);
+  EXPECT_EQ(streams.size(), 8u);
+  EXPECT_EQ(refused, 1);
   std::vector<int> idle, slow;
   for (int i = 0; i < 20; ++i) idle.push_back(connect_to(server_->port()));
   for (int i = 0; i < 20; ++i) slow.push_back(connect_to(server_->port()));
@@ -328,52 +377,23 @@ TEST_F(HostileClient, SlowClientsAreClosedAndCannotStarveHealth) {
   }
   for (int fd : idle) ::close(fd);
   for (int fd : slow) ::close(fd);
+  for (int fd : streams) ::close(fd);
+  httplib::Client("127.0.0.1", server_->port()).Post(("/v1/jobs/" + std::to_string(job) + "/cancel").c_str(), "{}", "application/json");
   EXPECT_EQ(closed, 20);
   std::sort(health_ms.begin(), health_ms.end());
   const double p99 = health_ms[static_cast<std::size_t>(0.99 * static_cast<double>(health_ms.size() - 1))];
-  std::cout << "health under 40 slow connections: " << health_ms.size() << " requests, median "
+  std::cout << "health under 40 slow connections and 8 event streams: " << health_ms.size() << " requests, median "
             << health_ms[health_ms.size() / 2] << " ms, p99 " << p99 << " ms\n";
   EXPECT_LT(p99, 1000.0);
   EXPECT_TRUE(server_->alive());
 }
 
 TEST_F(HostileClient, TheEventStreamCapHoldsAndHealthAnswersWhileItIsReached) {
-  // A job that runs for a while: an Euler steady run on the fine mesh that cannot reach its drop.
+  const long long id = submit_long_job(server_->port());
+  ASSERT_GT(id, 0);
   auto c = httplib::Client("127.0.0.1", server_->port());
-  c.set_keep_alive(false);
-  const auto sub = c.Post("/v1/jobs",
-                          R"({"kind": "steady", "mesh": {"preset": "fine"}, "numerics": {"residual_drop_orders": 15, "max_iterations": 8000}, "flow": {"mach": 0.8}})",
-                          "application/json");
-  ASSERT_TRUE(sub);
-  ASSERT_EQ(sub->status, 202) << sub->body;
-  const long long id = json::parse(sub->body)["id"];
-  const std::string stream = request("GET", "/v1/jobs/" + std::to_string(id) + "/events");
-  std::vector<int> open;
   int refused = 0;
-  for (int i = 0; i < 40; ++i) {
-    const int fd = connect_to(server_->port());
-    ::send(fd, stream.data(), stream.size(), MSG_NOSIGNAL);
-    // A stream answers 200 with chunks and stays open; past the cap, 429 with Retry-After.
-    std::string head;
-    char buf[4096];
-    const auto end = Clock::now() + std::chrono::seconds(5);
-    while (head.find("\r\n\r\n") == std::string::npos && Clock::now() < end) {
-      pollfd p{fd, POLLIN, 0};
-      if (::poll(&p, 1, 100) > 0) {
-        const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
-        if (n <= 0) break;
-        head.append(buf, static_cast<std::size_t>(n));
-      }
-    }
-    if (head.rfind("HTTP/1.1 200", 0) == 0) {
-      open.push_back(fd);
-    } else {
-      EXPECT_EQ(head.substr(0, 12), "HTTP/1.1 429") << head.substr(0, 200);
-      EXPECT_NE(head.find("Retry-After"), std::string::npos);
-      ++refused;
-      ::close(fd);
-    }
-  }
+  std::vector<int> open = open_streams(server_->port(), id, 40, refused);
   EXPECT_EQ(open.size(), 8u);
   EXPECT_EQ(refused, 32);
   std::vector<double> health_ms;
