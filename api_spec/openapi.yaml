@@ -257,6 +257,62 @@ paths:
           $ref: '#/components/responses/MisdirectedRequest'
         '431':
           $ref: '#/components/responses/HeadersTooLarge'
+  /v1/jobs/{id}/full-scale:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    post:
+      operationId: jobFullScale
+      summary: A succeeded job's hinge moment, power and frequencies at full scale
+      description: >-
+        Takes the job's case (Ubar, mass ratio, Mach, the section's frequency ratios, the actuator and
+        sampling) and result (histories, the half-decay window, or the whole run where the response did
+        not halve) to a full-scale condition: the time axis in seconds, hinge moment and power histories
+        per span (and for the span when `span_*` is given), their peaks with the time of each, the
+        average and average positive power over the window, the full-scale frequencies of the modes and
+        of the response or flutter, the peak flap rate and the actuator sizing with its tracking verdict
+        (Eqs. 31-34). `{"preset": "paper"}` is the paper's condition (sea level, 10-ft chord, a = 1100
+        ft/s, per foot of span) and puts a run of the Fig. 4 case beside the paper's 0.20 and 0.164
+        hp/ft. A `full_scale.mach` other than the run's is refused (422): the loads hold at the run's Mach
+        number only. A job whose result has no hinge-moment history (a flutter point, a steady flow) is 409.
+      tags: [ calculations ]
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/FullScaleRequest'
+            example:
+              full_scale:
+                chord_ft: 10
+                altitude_ft: 0
+                span_ft: 20
+      responses:
+        '200':
+          description: The run at full scale
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/FullScale'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/Conflict'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '421':
+          $ref: '#/components/responses/MisdirectedRequest'
+        '422':
+          $ref: '#/components/responses/InvalidInput'
+        '431':
+          $ref: '#/components/responses/HeadersTooLarge'
   /v1/jobs/{id}/cancel:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -638,6 +694,77 @@ components:
           schema:
             $ref: '#/components/schemas/Problem'
   schemas:
+    FullScaleRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        full_scale:
+          type: object
+          description: >-
+            The full-scale condition, as in /v1/scaling/convert: chord (`chord_ft`, `chord_m`, ...),
+            altitude or density, speed of sound or temperature offset, optionally span; the Mach number
+            is the run's
+        preset:
+          type: string
+          enum: [ paper ]
+        window_tbar:
+          type: array
+          description: the averaging window [tbar_1, tbar_2]; default the half-decay interval
+          items:
+            type: number
+          minItems: 2
+          maxItems: 2
+        safety_factor:
+          type: number
+          description: on the actuator's demand (default 1.25)
+    FullScale:
+      type: object
+      required: [ kind, run, conditions, scales, window_tbar, window_source, peaks, frequencies, history, actuator, notes ]
+      properties:
+        kind:
+          type: string
+        run:
+          type: object
+          description: Ubar, mass ratio, Mach, airfoil and hinge of the run
+        condition_source:
+          type: string
+        conditions:
+          type: object
+          description: the full-scale condition resolved (chord, density, speed, speed of sound, pitch frequency)
+        scales:
+          type: object
+          description: hinge moment per unit Ch, power per unit power coefficient, seconds per tbar
+        window_tbar:
+          type: [ array, 'null' ]
+          items:
+            type: number
+        window_source:
+          type: string
+        average_power:
+          type: [ object, 'null' ]
+        average_positive_power:
+          type: [ object, 'null' ]
+        power_at_tbar:
+          type: object
+        peaks:
+          type: object
+          description: each {value, tbar, t_s}, the largest magnitude of each history at full scale
+        frequencies:
+          type: object
+          description: pitch_hz, plunge_hz, flap_hz and, where the result has them, response_hz, flutter_hz
+        history:
+          type: object
+          description: tbar, t_s and the hinge moment and power histories at full scale
+        actuator:
+          type: object
+          description: the actuator operation's demand, tracking verdict and full-scale sizing
+        paper:
+          type: object
+          description: with the paper preset and a Fig. 4 run, the paper's values
+        notes:
+          type: array
+          items:
+            type: string
     Problem:
       type: object
       description: RFC 9457 problem details, with the case field to blame

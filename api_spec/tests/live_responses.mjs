@@ -141,6 +141,10 @@ try {
   check('csv header', csv.text.startsWith('tbar,xi,alpha_deg'));
   await expectRoute('result table missing', '/v1/jobs/{id}/result', 'GET', `/v1/jobs/${id}/result?table=none`,
     { headers: { Accept: 'text/csv' } }, 406);
+  await expectRoute('full scale', '/v1/jobs/{id}/full-scale', 'POST', `/v1/jobs/${id}/full-scale`,
+    { body: { full_scale: { chord_ft: 10, altitude_ft: 0, span_ft: 20 } } }, 200);
+  await expectRoute('full scale, another Mach', '/v1/jobs/{id}/full-scale', 'POST', `/v1/jobs/${id}/full-scale`,
+    { body: { full_scale: { chord_ft: 10, altitude_ft: 0, mach: 0.95 } } }, 422);
   await expectRoute('cached', '/v1/jobs', 'POST', '/v1/jobs', { body: theodorsen(2.0) }, 200);
   const key = { 'Idempotency-Key': 'live-1' };
   await expectRoute('keyed', '/v1/jobs', 'POST', '/v1/jobs', { body: theodorsen(1.0, 2.0), headers: key }, 202);
@@ -159,6 +163,10 @@ try {
   }
   await expectRoute('cancel running', '/v1/jobs/{id}/cancel', 'POST', `/v1/jobs/${long.json.id}/cancel`, { body: {} }, 202);
   await expectRoute('result of canceled', '/v1/jobs/{id}/result', 'GET', `/v1/jobs/${queued.json.id}/result`, {}, 409);
+  await expectRoute('full scale of canceled', '/v1/jobs/{id}/full-scale', 'POST', `/v1/jobs/${queued.json.id}/full-scale`,
+    { body: { preset: 'paper' } }, 409);
+  await expectRoute('cancel as a form', '/v1/jobs/{id}/cancel', 'POST', `/v1/jobs/${long.json.id}/cancel`,
+    { body: 'a=b', type: 'application/x-www-form-urlencoded' }, 415);
   await expectRoute('no such job', '/v1/jobs/{id}', 'GET', '/v1/jobs/999999', {}, 404);
   await expectRoute('no such events', '/v1/jobs/{id}/events', 'GET', '/v1/jobs/999999/events', {}, 404);
 

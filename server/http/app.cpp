@@ -48,6 +48,7 @@ std::vector<RouteInfo> route_table() {
       {"GET", "/v1/jobs"},
       {"GET", "/v1/jobs/{id}"},
       {"POST", "/v1/jobs/{id}/cancel"},
+      {"POST", "/v1/jobs/{id}/full-scale"},
       {"GET", "/v1/jobs/{id}/result"},
       {"GET", "/v1/jobs/{id}/events"},
       {"POST", "/v1/run"},

@@ -14,6 +14,7 @@
 #include "server/http/problem.hpp"
 #include "server/http/routes.hpp"
 #include "server/json/case_json.hpp"
+#include "server/json/full_scale_json.hpp"
 #include "server/json/json_text.hpp"
 
 namespace flutterlab::http {
@@ -207,6 +208,19 @@ void result(const httplib::Request& req, httplib::Response& res, RouteContext& c
   res.set_content(text, "application/json");
 }
 
+/// POST /v1/jobs/{id}/full-scale: the job's hinge moment, power and frequencies at full scale.
+void full_scale(const httplib::Request& req, httplib::Response& res, RouteContext& ctx) {
+  json doc;
+  if (!parse_json_body(req, res, doc)) return;
+  const std::optional<json> result = succeeded_result(path_id(req), res, ctx);
+  if (!result) return;
+  try {
+    send_json(res, 200, server::full_scale_answer(*result, doc));  // InvalidInput -> 422
+  } catch (const server::NothingToScale& e) {
+    send_problem(res, 409, e.what(), "job");
+  }
+}
+
 /// The SSE stream: `progress` events while the job runs, then one `state` event with the job, then
 /// the end of the stream. Never blocks longer than 250 ms per call and stops when the client goes
 /// (stack-notes 2.1: is_writable, a wait with a timeout, try/catch around the body).
@@ -273,6 +287,28 @@ void events(const httplib::Request& req, httplib::Response& res, RouteContext& c
 
 }  // namespace
 
+/// The stored result of a succeeded job, or a problem written and nullopt.
+std::optional<json> succeeded_result(JobId id, httplib::Response& res, RouteContext& ctx) {
+  const std::optional<JobRecord> j = ctx.service->find(id);
+  if (!j) {
+    not_found(res, id);
+    return std::nullopt;
+  }
+  if (j->state != JobState::succeeded) {
+    std::string detail = "job " + std::to_string(id) + " is " + std::string(store::to_string(j->state));
+    if (j->error) detail += ": " + j->error->message;
+    send_problem(res, 409, detail + "; only a succeeded job has a result", "job");
+    return std::nullopt;
+  }
+  try {
+    return json::parse(ctx.service->result_text(*j));
+  } catch (const jobs::ResultLost& e) {
+    send_problem(res, 409, "job " + std::to_string(id) + " failed: its stored result was lost (" + e.what() +
+                               "); submit the case again to compute it", "job");
+    return std::nullopt;
+  }
+}
+
 void register_job_routes(GuardedServer& server, RouteContext& ctx) {
   server.Post("/v1/jobs", [&ctx](const httplib::Request& req, httplib::Response& res) { submit(req, res, ctx); });
   server.Get("/v1/jobs", [&ctx](const httplib::Request& req, httplib::Response& res) { list(req, res, ctx); });
@@ -294,6 +330,9 @@ void register_job_routes(GuardedServer& server, RouteContext& ctx) {
       case store::CancelOutcome::canceled: return send_json(res, 200, job_json(*ctx.service->find(id)));
       case store::CancelOutcome::requested: return send_json(res, 202, job_json(*ctx.service->find(id)));
     }
+  });
+  server.Post(std::string(job_id_pattern) + "/full-scale", [&ctx](const httplib::Request& req, httplib::Response& res) {
+    full_scale(req, res, ctx);
   });
   server.Get(std::string(job_id_pattern) + "/result",
              [&ctx](const httplib::Request& req, httplib::Response& res) { result(req, res, ctx); });

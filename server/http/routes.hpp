@@ -2,11 +2,17 @@
 // Every route the server answers, and the registration of each group. Only server/http/*.cpp
 // include httplib.h.
 #include <atomic>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "server/http/app.hpp"
 #include "server/jobs/job_service.hpp"
+
+namespace httplib {
+struct Response;
+}
 
 namespace flutterlab::http {
 class GuardedServer;
@@ -30,6 +36,9 @@ struct RouteContext {
 };
 
 void register_job_routes(GuardedServer& server, RouteContext& ctx);
+/// The stored result of a succeeded job as JSON; otherwise writes the problem (404, 409) and
+/// returns nullopt. Shared by the result, full-scale and scaling routes.
+std::optional<nlohmann::json> succeeded_result(store::JobId id, httplib::Response& res, RouteContext& ctx);
 void register_catalog_routes(GuardedServer& server, RouteContext& ctx);
 void register_run_routes(GuardedServer& server, RouteContext& ctx);
 void register_scaling_routes(GuardedServer& server, RouteContext& ctx);
