@@ -40,6 +40,10 @@ add_test(NAME cli.scale_command
          COMMAND ${CMAKE_COMMAND} -DFLUTTERLAB=$<TARGET_FILE:flutterlab> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/scale_command.cmake)
 set_tests_properties(cli.scale_command PROPERTIES LABELS unit)
+add_test(NAME cli.full_scale_command
+         COMMAND ${CMAKE_COMMAND} -DFLUTTERLAB=$<TARGET_FILE:flutterlab> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/full_scale_command.cmake)
+set_tests_properties(cli.full_scale_command PROPERTIES LABELS unit)
 # The server with a controllable computation in place of the engine (tests/server/fake_engine.hpp),
 # started as a child process by the crash-recovery test and the OpenAPI live check; and those.
 add_executable(flutterlab_test_server server/test_server_main.cpp)

@@ -26,6 +26,7 @@ std::string operations_text() {
 
 int usage() {
   std::cerr << "usage: flutterlab scale " << operations_text() << " [FILE|-]\n"
+            << "       flutterlab scale full-scale --result RESULT.json --preset paper (see --help)\n"
             << "  reads the request JSON from FILE (or stdin) and prints the answer as JSON;\n"
             << "  'flutterlab scale presets' lists named requests, e.g. {\"preset\": \"paper_example\"}\n";
   return 2;
@@ -33,6 +34,7 @@ int usage() {
 }  // namespace
 
 int scale_command(const Args& args) {
+  if (!args.empty() && args[0] == "full-scale") return full_scale_command(Args(args.begin() + 1, args.end()));
   if (args.empty() || args.size() > 2 || args[0] == "--help" || args[0] == "-h") return usage();
   const std::string& operation = args[0];
   try {
