@@ -42,6 +42,10 @@ std::string text(double x) {
   return buf;
 }
 
+std::string window_text(const json& w) {
+  return w.is_array() && w.size() == 2 ? text(w[0].get<double>()) + "-" + text(w[1].get<double>()) : std::string("(none)");
+}
+
 /// The case is the paper's Fig. 4 case (the preset fig4), whatever its aerodynamic model.
 bool is_paper_fig4(const json& c) {
   for (const json& p : presets_json()) {
@@ -234,7 +238,7 @@ json full_scale_answer(const json& result, const json& request) {
     answer["notes"].push_back("the paper's Fig. 4 case: P at tbar 21 is " + text(p21) + " hp/ft here against the paper's 0.20 (" +
                               text(100.0 * (p21 / 0.20 - 1.0)) + " %); the average over the window is " + text(pav) +
                               " hp/ft against 0.164 (" + text(100.0 * (pav / 0.164 - 1.0)) +
-                              " %), this run's window being " + answer["window_tbar"].dump() + " against the paper's 16.6-28 (" +
+                              " %), this run's window being tbar " + window_text(answer["window_tbar"]) + " against the paper's 16.6-28 (" +
                               std::string(c["flow"]["aero_model"] == "euler" ? "Euler as in the paper"
                                                                             : "this run's aerodynamics are not the paper's Euler") + ")");
   }

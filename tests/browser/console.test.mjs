@@ -172,6 +172,33 @@ test('a flutter sweep draws its flutter boundary and a suppression map its map (
   await screenshot(b.page, 'results-suppression-map');
 });
 
+test('from a finished fig4 job to the full-scale panel in two clicks, with the API\'s numbers', async () => {
+  const r = await fetch(`${server.origin}/v1/jobs`, { method: 'POST', headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ preset: 'fig4', overrides: { 'flow.aero_model': 'theodorsen' } }) });
+  const job = await r.json();
+  for (let i = 0; i < 600; i++) {
+    const j = await (await fetch(`${server.origin}/v1/jobs/${job.id}`)).json();
+    if (j.state === 'succeeded') break;
+    await new Promise((ok) => setTimeout(ok, 100));
+  }
+  // Click 1: the job's results link in the console's job list; click 2: the paper's condition.
+  await b.page.goto(`${server.origin}/console.html`);
+  await b.page.waitForSelector('body[data-ready="true"]');
+  await b.page.locator(`#jobs tr[data-job="${job.id}"] a`, { hasText: 'results' }).click();
+  await b.page.waitForSelector('body[data-ready="true"]');
+  await b.page.locator('#full-scale:not([hidden])').waitFor();
+  await b.page.click('#fs-paper');
+  await b.page.locator('#full-scale[data-ready="true"]').waitFor();
+  const api = await (await fetch(`${server.origin}/v1/jobs/${job.id}/full-scale`, { method: 'POST',
+    headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ preset: 'paper' }) })).json();
+  const shown = async (key) => Number(await b.page.locator(`#fs-table tr[data-key="${key}"]`).getAttribute('data-value'));
+  assert.equal(await shown('peak-hinge-moment'), api.peaks.hinge_moment_n_m_per_m.value);
+  assert.equal(await shown('average-power'), api.average_power.hp_per_ft);
+  assert.equal(await b.page.locator('#fs-plots [data-fs-panel] .plot').count(), 2, 'hinge moment and power against seconds');
+  assert.match(await b.page.locator('#fs-notes').textContent(), /against the paper's 0\.20/);
+  await screenshot(b.page, 'results-full-scale');
+});
+
 test("every request the pages made went to the server's own origin", () => {
   assert.ok(b.requests.some((u) => u.includes('/v1/jobs')));
   assert.ok(b.requests.some((u) => u.includes('/vendor/uplot/uPlot.esm.js')));

@@ -84,6 +84,8 @@ export async function listJobs({ state, limit } = {}) {
 export function job(id) { return request('GET', `/jobs/${encodeURIComponent(id)}`); }
 export function cancelJob(id) { return request('POST', `/jobs/${encodeURIComponent(id)}/cancel`, { body: {} }); }
 export function result(id) { return request('GET', `/jobs/${encodeURIComponent(id)}/result`); }
+/// The job's run at full scale: {preset: 'paper'} or {full_scale: {chord_ft, altitude_ft, span_ft}}.
+export function fullScale(id, body) { return request('POST', `/jobs/${encodeURIComponent(id)}/full-scale`, { body }); }
 export function resultCsv(id) {
   return request('GET', `/jobs/${encodeURIComponent(id)}/result`, { accept: 'text/csv' });
 }

@@ -3,7 +3,7 @@
 import * as api from './api.js';
 import { el, fmt, saveText } from './common.js';
 import { jobView } from './jobs.js';
-import { historyPlots, tablePlot, mapPlot } from './plots.js';
+import { historyPlots, tablePlot, mapPlot, linePlot, COLORS } from './plots.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -95,6 +95,7 @@ async function show(idA, idB) {
   if (a.history && Array.isArray(a.history.tbar) && a.history.tbar.length) historyPlots($('plots'), a, b);
   else $('plots').replaceChildren(el('p', { class: 'muted', text: 'This result has no time history.' }));
   tablePlots(a);
+  setUpFullScale(idA, a);
   $('downloads').replaceChildren(
     el('button', { type: 'button', text: 'Download JSON', onclick: () => saveText(JSON.stringify(a, null, 2), `result-${idA}.json`, 'application/json') }),
     ' ',
@@ -102,6 +103,91 @@ async function show(idA, idB) {
       try { saveText(await api.resultCsv(idA), `history-${idA}.csv`, 'text/csv'); } catch (err) { $('pick-banner').textContent = err.message; $('pick-banner').className = 'banner error'; }
     } }));
   document.body.dataset.ready = 'true';
+}
+
+// --- At full scale: POST /v1/jobs/{id}/full-scale, its numbers and two plots against seconds -----
+function fullScaleRows(fs) {
+  const p = fs.peaks || {};
+  const at = (x) => (x ? ` at ${fmt(x.t_s)} s` : '');
+  const rows = [
+    ['condition', `${fmt(fs.conditions?.chord?.ft)} ft chord, V ${fmt(fs.conditions?.speed?.ft_s)} ft/s, ρ ${fmt(fs.conditions?.density?.kg_m3)} kg/m³ (${fs.condition_source})`],
+    ['frequencies', `pitch ${fmt(fs.frequencies?.pitch_hz)} Hz, plunge ${fmt(fs.frequencies?.plunge_hz)} Hz, flap ${fmt(fs.frequencies?.flap_hz)} Hz` +
+      (fs.frequencies?.flutter_hz !== undefined ? `, flutter ${fmt(fs.frequencies.flutter_hz)} Hz` : '') +
+      (fs.frequencies?.response_hz !== undefined ? `, response ${fmt(fs.frequencies.response_hz)} Hz` : '')],
+    ['peak hinge moment', p.hinge_moment_n_m_per_m ? `${fmt(p.hinge_moment_n_m_per_m.value)} N·m/m (${fmt(p.hinge_moment_lbf_ft_per_ft.value)} lbf·ft/ft)${at(p.hinge_moment_n_m_per_m)}` : '—', 'peak-hinge-moment', p.hinge_moment_n_m_per_m?.value],
+    ['peak power', p.power_w_per_m ? `${fmt(p.power_w_per_m.value)} W/m (${fmt(p.power_hp_per_ft.value)} hp/ft)${at(p.power_w_per_m)}` : '—'],
+    ['peak flap rate', p.flap_rate_deg_s ? `${fmt(p.flap_rate_deg_s.value)} deg/s${at(p.flap_rate_deg_s)}` : '—'],
+    ['average power', fs.average_power ? `${fmt(fs.average_power.w_per_m)} W/m (${fmt(fs.average_power.hp_per_ft)} hp/ft) over τ̄ ${fs.window_tbar ? fs.window_tbar.map((v) => fmt(v)).join('–') : '?'} (${fs.window_source})` : '—', 'average-power', fs.average_power?.hp_per_ft],
+  ];
+  if (fs.average_power?.w !== undefined) rows.push(['average power, span', `${fmt(fs.average_power.w)} W (${fmt(fs.average_power.hp)} hp)`]);
+  if (fs.power_at_tbar) rows.push([`power at τ̄ ${fmt(fs.power_at_tbar.tbar)}`, `${fmt(fs.power_at_tbar.hp_per_ft)} hp/ft`]);
+  if (fs.paper) rows.push(['the paper (Fig. 4)', `${fs.paper.power_at_tbar_21_hp_per_ft} hp/ft at τ̄ 21, ${fs.paper.average_power_hp_per_ft} hp/ft average over τ̄ 16.6–28`]);
+  const t = fs.actuator?.tracking;
+  if (t && t.tracks_within_one_sample !== undefined) {
+    rows.push(['actuator', `${t.tracks_within_one_sample ? 'tracks' : 'does not track'} the command within one sample (needs ${fmt(t.required_rate_deg_per_tbar)}, has ${fmt(t.available_rate_deg_per_tbar)} deg per τ̄)`, 'actuator', t.tracks_within_one_sample]);
+  }
+  return rows;
+}
+
+function showFullScale(fs) {
+  $('fs-table').tBodies[0].replaceChildren(...fullScaleRows(fs).map(([k, v, key, value]) =>
+    el('tr', { 'data-key': key, 'data-value': value === undefined ? undefined : String(value) }, el('th', { scope: 'row', text: k }), el('td', { text: v }))));
+  $('fs-notes').replaceChildren(...(fs.notes || []).map((n) => el('li', { text: n })));
+  const h = fs.history || {};
+  const host = $('fs-plots');
+  host.textContent = '';
+  const t = h.t_s || [];
+  const panels = [
+    { key: 'hinge', title: 'Hinge moment per span at full scale', y: 'H [N·m/m]', col: 'hinge_moment_n_m_per_m', peak: fs.peaks?.hinge_moment_n_m_per_m },
+    { key: 'power', title: 'Flap power per span at full scale', y: 'P [W/m]', col: 'power_w_per_m', peak: fs.peaks?.power_w_per_m,
+      average: fs.average_power?.w_per_m, window: fs.window_tbar },
+  ];
+  for (const p of panels) {
+    if (!Array.isArray(h[p.col])) continue;
+    const series = [{ label: p.title.split(' ')[0], color: COLORS[0] }];
+    const data = [t, h[p.col]];
+    // The peak as a marked point, the average as a line over its window.
+    if (p.peak) {
+      data.push(t.map((x) => (x === p.peak.t_s ? p.peak.value : null)));
+      series.push({ label: 'peak', color: COLORS[1], points: true, width: 0 });
+    }
+    if (p.average !== undefined && p.window) {
+      data.push(h.tbar.map((tb) => (tb >= p.window[0] && tb <= p.window[1] ? p.average : null)));
+      series.push({ label: 'average over the window', color: COLORS[2], dash: [6, 4] });
+    }
+    const cell = el('div', { 'data-fs-panel': p.key });
+    host.append(cell);
+    linePlot(cell, { title: p.title, xLabel: 't [s]', yLabel: p.y, data, series });
+  }
+  $('fs-out').hidden = false;
+  $('full-scale').dataset.ready = 'true';
+}
+
+async function convertFullScale(id, body) {
+  $('fs-err').textContent = '';
+  $('fs-err').className = 'banner';
+  try {
+    showFullScale(await api.fullScale(id, body));
+  } catch (err) {
+    $('fs-err').textContent = err.message;
+    $('fs-err').className = 'banner error';
+  }
+}
+
+function setUpFullScale(id, result) {
+  const canScale = Array.isArray(result.history?.ch) && result.history.ch.length > 0;
+  $('full-scale').hidden = !canScale;
+  $('fs-out').hidden = true;
+  delete $('full-scale').dataset.ready;
+  if (!canScale) return;
+  $('fs-paper').onclick = () => convertFullScale(id, { preset: 'paper' });
+  $('fs-form').onsubmit = (ev) => {
+    ev.preventDefault();
+    const unit = $('fs-units').value === 'si' ? 'm' : 'ft';
+    const condition = { [`chord_${unit}`]: Number($('fs-chord').value), [`altitude_${unit}`]: Number($('fs-altitude').value) };
+    if ($('fs-span').value !== '') condition[`span_${unit}`] = Number($('fs-span').value);
+    convertFullScale(id, { full_scale: condition });
+  };
 }
 
 async function start() {
