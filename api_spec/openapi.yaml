@@ -218,6 +218,13 @@ paths:
             minimum: 1
             maximum: 200
             default: 50
+        - name: label
+          in: query
+          description: only jobs submitted with this label
+          schema:
+            type: string
+            minLength: 1
+            maxLength: 200
         - name: before
           in: query
           description: only jobs with a smaller id (the `next` link sets it)
@@ -265,15 +272,15 @@ paths:
       summary: A succeeded job's hinge moment, power and frequencies at full scale
       description: >-
         Takes the job's case (Ubar, mass ratio, Mach, the section's frequency ratios, the actuator and
-        sampling) and result (histories, the half-decay window, or the whole run where the response did
-        not halve) to a full-scale condition: the time axis in seconds, hinge moment and power histories
-        per span (and for the span when `span_*` is given), their peaks with the time of each, the
-        average and average positive power over the window, the full-scale frequencies of the modes and
-        of the response or flutter, the peak flap rate and the actuator sizing with its tracking verdict
-        (Eqs. 31-34). `{"preset": "paper"}` is the paper's condition (sea level, 10-ft chord, a = 1100
-        ft/s, per foot of span) and puts a run of the Fig. 4 case beside the paper's 0.20 and 0.164
-        hp/ft. A `full_scale.mach` other than the run's is refused (422): the loads hold at the run's Mach
-        number only. A job whose result has no hinge-moment history (a flutter point, a steady flow) is 409.
+        sampling) and result (histories, the half-decay window, or the whole run where the response did not
+        halve) to a full-scale condition: the time axis in seconds, hinge moment and power histories per span
+        (and for the span when `span_*` is given), their peaks with the time of each, the average and average
+        positive power over the window, the full-scale frequencies of the modes and of the response or
+        flutter, the peak flap rate and the actuator sizing with its tracking verdict (Eqs. 31-34).
+        `{"preset": "paper"}` is the paper's condition (sea level, 10-ft chord, a = 1100 ft/s, per foot of
+        span) and puts a run of the Fig. 4 case beside the paper's 0.20 and 0.164 hp/ft. A `full_scale.mach`
+        other than the run's is refused (422): the loads hold at the run's Mach number only. A job whose
+        result has no hinge-moment history (a flutter point, a steady flow) is 409.
       tags: [ calculations ]
       requestBody:
         required: true
@@ -586,25 +593,25 @@ components:
   responses:
     Forbidden:
       description: >-
-        A write (POST) from another origin: the request's `Origin` is neither absent nor the server's
-        own (`http://` + the Host it was sent to). `field` is `Origin`.
+        A write (POST) from another origin: the request's `Origin` is neither absent nor the server's own
+        (`http://` + the Host it was sent to). `field` is `Origin`.
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
     MisdirectedRequest:
       description: >-
-        The `Host` header names a host this server does not answer to (DNS rebinding). Accepted are
-        localhost, 127.0.0.1, ::1, the bound address, the address connected to, and every
-        `--public-host`. `field` is `Host`.
+        The `Host` header names a host this server does not answer to (DNS rebinding). Accepted are localhost,
+        127.0.0.1, ::1, the bound address, the address connected to, and every `--public-host`. `field` is
+        `Host`.
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
     HeadersTooLarge:
       description: >-
-        More than 100 header lines, a header line over 8,192 bytes, or more than 32 KiB of request line
-        and headers (`max_header_bytes` in /v1/health); the connection is closed after it
+        More than 100 header lines, a header line over 8,192 bytes, or more than 32 KiB of request line and
+        headers (`max_header_bytes` in /v1/health); the connection is closed after it
       content:
         application/problem+json:
           schema:
@@ -612,8 +619,8 @@ components:
     BadRequest:
       description: >-
         Malformed JSON (not JSON, nested deeper than 64 levels, a key twice, bytes after the document, a
-        number beyond a double; `field` names where), malformed query parameters, or a request that
-        could not be read (the connection is closed after it)
+        number beyond a double; `field` names where), malformed query parameters, or a request that could not
+        be read (the connection is closed after it)
       content:
         application/problem+json:
           schema:
@@ -642,28 +649,27 @@ components:
             $ref: '#/components/schemas/Problem'
     Conflict:
       description: >-
-        The job is not in a state that allows this (no result yet, already finished), the
-        Idempotency-Key was used for another case, or the stored result was found missing or altered
-        (its SHA-256 is checked on every read): the job is then failed with error kind `storage`, and
-        submitting the case again computes it again
+        The job is not in a state that allows this (no result yet, already finished), the Idempotency-Key was
+        used for another case, or the stored result was found missing or altered (its SHA-256 is checked on
+        every read): the job is then failed with error kind `storage`, and submitting the case again computes
+        it again
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
     ContentTooLarge:
       description: >-
-        The body is larger than the server accepts (max_body_bytes in /v1/health). An announced
-        Content-Length past it is answered before the body is read (also to `Expect: 100-continue`); a
-        chunked body is cut off once it passes it. The connection is closed after the answer.
+        The body is larger than the server accepts (max_body_bytes in /v1/health). An announced Content-Length
+        past it is answered before the body is read (also to `Expect: 100-continue`); a chunked body is cut
+        off once it passes it. The connection is closed after the answer.
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
     UnsupportedMediaType:
       description: >-
-        Every POST (cancel included, whose body may be empty or `{}`) takes `Content-Type:
-        application/json`; `field` is `Content-Type`. A form or text/plain POST, which any web page can
-        send, is refused.
+        Every POST (cancel included, whose body may be empty or `{}`) takes `Content-Type: application/json`;
+        `field` is `Content-Type`. A form or text/plain POST, which any web page can send, is refused.
       content:
         application/problem+json:
           schema:
@@ -701,9 +707,8 @@ components:
         full_scale:
           type: object
           description: >-
-            The full-scale condition, as in /v1/scaling/convert: chord (`chord_ft`, `chord_m`, ...),
-            altitude or density, speed of sound or temperature offset, optionally span; the Mach number
-            is the run's
+            The full-scale condition, as in /v1/scaling/convert: chord (`chord_ft`, `chord_m`, ...), altitude
+            or density, speed of sound or temperature offset, optionally span; the Mach number is the run's
         preset:
           type: string
           enum: [ paper ]
@@ -719,7 +724,20 @@ components:
           description: on the actuator's demand (default 1.25)
     FullScale:
       type: object
-      required: [ kind, run, conditions, scales, window_tbar, window_source, peaks, frequencies, history, actuator, notes ]
+      required:
+        [
+          kind,
+          run,
+          conditions,
+          scales,
+          window_tbar,
+          window_source,
+          peaks,
+          frequencies,
+          history,
+          actuator,
+          notes
+        ]
       properties:
         kind:
           type: string
@@ -880,6 +898,9 @@ components:
           type: string
           pattern: ^[0-9a-f]{64}$
           description: SHA-256 of the engine version and the canonical case; the cache key
+        label:
+          type: [ string, 'null' ]
+          description: the label given at submission, if any
         links:
           type: object
           required: [ self, result, events, cancel ]
@@ -1008,6 +1029,11 @@ components:
         overrides:
           type: object
           description: fields on top of the preset, nested like a case document or as dotted paths
+        label:
+          type: string
+          minLength: 1
+          maxLength: 200
+          description: POST /v1/jobs only, a label for the job (see Job.label)
     PresetList:
       type: object
       required: [ presets ]
@@ -1114,8 +1140,17 @@ components:
               type: integer
         limits:
           type: object
-          required: [ max_body_bytes, max_queued, max_mesh_nodes, max_tbar_end, max_sync_tbar_end, max_event_streams,
-                      max_header_bytes, max_reading_connections ]
+          required:
+            [
+              max_body_bytes,
+              max_queued,
+              max_mesh_nodes,
+              max_tbar_end,
+              max_sync_tbar_end,
+              max_event_streams,
+              max_header_bytes,
+              max_reading_connections
+            ]
           properties:
             max_body_bytes:
               type: integer
@@ -1800,3 +1835,9 @@ components:
               maximum: 100000
               default: 1
               x-unit: steps
+        label:
+          type: string
+          minLength: 1
+          maxLength: 200
+          description: "POST /v1/jobs only: a label for the job, shown in job lists and matched by GET /v1/jobs?label=;
+            not part of the case, nor of its cache key"

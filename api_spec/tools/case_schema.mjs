@@ -47,5 +47,11 @@ export function caseSchemaFromFields(fields) {
     schema.properties[section] ??= { type: 'object', additionalProperties: false, properties: {} };
     schema.properties[section].properties[name] = fieldSchema(f);
   }
+  // Not a field of the case: a submission's label (POST /v1/jobs), kept off the case and its hash.
+  schema.properties.label = {
+    type: 'string', minLength: 1, maxLength: 200,
+    description: 'POST /v1/jobs only: a label for the job, shown in job lists and matched by GET /v1/jobs?label=; ' +
+      'not part of the case, nor of its cache key',
+  };
   return schema;
 }

@@ -43,6 +43,7 @@ json job_json(const store::JobRecord& j, bool with_case) {
               {"started_at", optional_time(j.started_at)},
               {"finished_at", optional_time(j.finished_at)},
               {"input_hash", j.input_hash},
+              {"label", j.label ? json(*j.label) : json(nullptr)},
               {"links",
                {{"self", self}, {"result", self + "/result"}, {"events", self + "/events"}, {"cancel", self + "/cancel"}}}};
   if (with_case) out["case"] = json::parse(j.case_json);

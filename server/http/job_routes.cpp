@@ -36,6 +36,13 @@ bool valid_idempotency_key(const std::string& k) {
   return true;
 }
 
+bool valid_label(const std::string& l) {
+  if (l.empty() || l.size() > 200) return false;
+  for (unsigned char ch : l)
+    if (ch < 0x20 || ch == 0x7f) return false;
+  return true;
+}
+
 /// The result's histories (or the table named by ?table=) as CSV; empty when there is none.
 std::string result_csv(const json& result, const std::string& table) {
   std::string out;
@@ -94,14 +101,23 @@ void submit(const httplib::Request& req, httplib::Response& res, RouteContext& c
     if (!valid_idempotency_key(*key))
       return send_problem(res, 400, "Idempotency-Key must be 1-200 visible ASCII characters", "Idempotency-Key");
   }
+  // A label is the submission's, not the case's: taken off the document before the case is read.
+  std::optional<std::string> label;
+  if (doc.is_object() && doc.contains("label")) {
+    const json l = doc["label"];
+    doc.erase("label");
+    if (!l.is_string() || !valid_label(l.get<std::string>()))
+      throw InvalidInput("label", "a label is a string of 1 to 200 characters, without control characters");
+    label = l.get<std::string>();
+  }
   const simulation::Case c = server::case_from_json(doc);  // InvalidInput -> 422 (exception handler)
-  jobs::Submission s = ctx.service->submit(c, key);
+  jobs::Submission s = ctx.service->submit(c, key, label);
   std::string cached_text;
   if (s.outcome == store::InsertOutcome::cached) {
     try {
       cached_text = ctx.service->result_text(*s.job);
     } catch (const jobs::ResultLost&) {
-      s = ctx.service->submit(c, key);  // the result went since the check: the case is queued again
+      s = ctx.service->submit(c, key, label);  // the result went since the check: the case is queued again
       if (s.outcome == store::InsertOutcome::cached) cached_text = ctx.service->result_text(*s.job);
     }
   }
@@ -158,13 +174,19 @@ void list(const httplib::Request& req, httplib::Response& res, RouteContext& ctx
   } catch (const std::exception&) {
     return send_problem(res, 400, "before must be a positive job id", "before");
   }
-  const store::JobPage page = ctx.service->list(state, before, limit);
+  std::optional<std::string> label;
+  if (req.has_param("label")) {
+    label = req.get_param_value("label");
+    if (!valid_label(*label)) return send_problem(res, 400, "label must be 1 to 200 characters", "label");
+  }
+  const store::JobPage page = ctx.service->list(state, before, limit, label);
   json jobs = json::array();
   for (const JobRecord& j : page.jobs) jobs.push_back(job_json(j));
   json next = nullptr;
   if (page.next_before) {
     std::string url = "/v1/jobs?limit=" + std::to_string(limit) + "&before=" + std::to_string(*page.next_before);
     if (state) url += "&state=" + std::string(store::to_string(*state));
+    if (label) url += "&label=" + httplib::detail::encode_query_param(*label);
     next = url;
   }
   send_json(res, 200, {{"jobs", jobs}, {"next", next}});

@@ -42,13 +42,15 @@ JobService::JobService(store::JobStore& store, Executor& executor, JobEvents& ev
                        ServiceLimits limits)
     : store_(store), executor_(executor), events_(events), data_dir_(std::move(data_dir)), limits_(limits) {}
 
-Submission JobService::submit(const simulation::Case& c, const std::optional<std::string>& idempotency_key) {
+Submission JobService::submit(const simulation::Case& c, const std::optional<std::string>& idempotency_key,
+                              const std::optional<std::string>& label) {
   check_limits(c, limits_);
   store::NewJob job;
   job.kind = std::string(simulation::to_string(c.kind));
   job.case_json = server::canonical_case_text(c);
   job.input_hash = case_input_hash(job.case_json, engine_version);
   job.idempotency_key = idempotency_key;
+  job.label = label;
   job.max_queued = limits_.max_queued;
   find_intact_result(store_, data_dir_, job.input_hash);  // a damaged cached result leaves the cache here
   store::InsertResult r = store_.insert(job);

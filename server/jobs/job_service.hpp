@@ -39,11 +39,13 @@ class JobService {
 
   /// Queues a validated case (or answers from the cache / the idempotency key). Throws
   /// InvalidInput when a limit is exceeded.
-  Submission submit(const simulation::Case& c, const std::optional<std::string>& idempotency_key);
+  Submission submit(const simulation::Case& c, const std::optional<std::string>& idempotency_key,
+                    const std::optional<std::string>& label = std::nullopt);
   store::CancelOutcome cancel(store::JobId id);
   std::optional<store::JobRecord> find(store::JobId id) { return store_.find(id); }
-  store::JobPage list(std::optional<store::JobState> state, std::optional<store::JobId> before, int limit) {
-    return store_.list(state, before, limit);
+  store::JobPage list(std::optional<store::JobState> state, std::optional<store::JobId> before, int limit,
+                      const std::optional<std::string>& label = std::nullopt) {
+    return store_.list(state, before, limit, label);
   }
   /// The stored result document of a succeeded job, checked against its SHA-256. A missing or
   /// altered file throws ResultLost, after the job (and every job of that case) was failed saying

@@ -9,7 +9,7 @@ namespace {
 constexpr const char* job_columns =
     "id, state, kind, case_json, input_hash, idempotency_key, cached, progress, stage, tbar, iteration, "
     "error_kind, error_message, error_field, attempts, max_attempts, cancel_requested, lease_owner, "
-    "created_at, started_at, finished_at, result_path";
+    "created_at, started_at, finished_at, result_path, label";
 
 JobRecord read_job(const Statement& s) {
   JobRecord j;
@@ -33,6 +33,7 @@ JobRecord read_job(const Statement& s) {
   j.started_at = s.column_optional_double(19);
   j.finished_at = s.column_optional_double(20);
   j.result_path = s.column_optional_text(21);
+  j.label = s.column_optional_text(22);
   return j;
 }
 
@@ -98,7 +99,7 @@ InsertResult JobStore::insert(const NewJob& job) {
     }
   }
   const std::optional<std::string> cached = cached_result(job.input_hash);
-  if (cached && !job.idempotency_key) {
+  if (cached && !job.idempotency_key && !job.label) {
     // One cached job per case: repeated submissions of a computed case do not grow the table.
     Statement s = db_.prepare(select_jobs(
         "WHERE input_hash = ?1 AND cached = 1 AND state = 'succeeded' AND result_path = ?2 ORDER BY id DESC LIMIT 1"));
@@ -114,8 +115,8 @@ InsertResult JobStore::insert(const NewJob& job) {
   const JobState state = cached ? JobState::succeeded : JobState::queued;
   db_.prepare(
          "INSERT INTO jobs (state, kind, case_json, input_hash, idempotency_key, cached, progress, "
-         "max_attempts, created_at, started_at, finished_at, result_path) "
-         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?10, ?11)")
+         "max_attempts, created_at, started_at, finished_at, result_path, label) "
+         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?10, ?11, ?12)")
       .bind(1, to_string(state))
       .bind(2, job.kind)
       .bind(3, job.case_json)
@@ -127,6 +128,7 @@ InsertResult JobStore::insert(const NewJob& job) {
       .bind(9, now)
       .bind(10, cached ? std::optional<double>(now) : std::nullopt)
       .bind(11, cached)
+      .bind(12, job.label)
       .run();
   const JobId id = db_.last_insert_id();
   log_transition(id, JobState::queued, "submitted");
@@ -136,10 +138,13 @@ InsertResult JobStore::insert(const NewJob& job) {
   return {cached ? InsertOutcome::cached : InsertOutcome::created, std::move(record)};
 }
 
-JobPage JobStore::list(std::optional<JobState> state, std::optional<JobId> before, int limit) {
+JobPage JobStore::list(std::optional<JobState> state, std::optional<JobId> before, int limit,
+                       const std::optional<std::string>& label) {
   std::lock_guard lock(db_.mutex());
   Statement s = db_.prepare(select_jobs(
-      "WHERE (?1 IS NULL OR state = ?1) AND (?2 IS NULL OR id < ?2) ORDER BY id DESC LIMIT ?3"));
+      "WHERE (?1 IS NULL OR state = ?1) AND (?2 IS NULL OR id < ?2) AND (?4 IS NULL OR label = ?4) "
+      "ORDER BY id DESC LIMIT ?3"));
+  s.bind(4, label);
   if (state) s.bind(1, to_string(*state));
   else s.bind_null(1);
   s.bind(2, before);
@@ -322,7 +327,7 @@ int JobStore::recover(const std::function<bool(const std::string& owner)>& owner
     Statement s = db_.prepare(std::string("SELECT ") + job_columns + ", lease_until FROM jobs WHERE state = 'running'");
     while (s.step()) {
       JobRecord j = read_job(s);
-      const double lease_until = s.is_null(22) ? 0.0 : s.column_double(22);
+      const double lease_until = s.is_null(23) ? 0.0 : s.column_double(23);
       if (lease_until < now || !owner_alive(j.lease_owner.value_or(""))) stale.push_back(std::move(j));
     }
   }

@@ -48,6 +48,7 @@ struct JobRecord {
   double created_at = 0.0;  // Unix seconds
   std::optional<double> started_at, finished_at;
   std::optional<std::string> result_path;  // relative to the data folder
+  std::optional<std::string> label;        // given at submission
 };
 
 struct NewJob {
@@ -55,6 +56,7 @@ struct NewJob {
   std::string case_json;
   std::string input_hash;
   std::optional<std::string> idempotency_key;
+  std::optional<std::string> label;
   int max_attempts = 3;
   std::size_t max_queued = 1000;  // refuse when this many jobs are already queued
 };
@@ -105,7 +107,8 @@ class JobStore {
   InsertResult insert(const NewJob& job);
   std::optional<JobRecord> find(JobId id);
   /// Newest first; `before` is the id to start below (exclusive).
-  JobPage list(std::optional<JobState> state, std::optional<JobId> before, int limit);
+  JobPage list(std::optional<JobState> state, std::optional<JobId> before, int limit,
+               const std::optional<std::string>& label = std::nullopt);
   std::map<std::string, std::int64_t> count_by_state();
 
   /// Takes the oldest queued job: state running, lease to `owner` until now + lease_seconds.

@@ -214,3 +214,28 @@ TEST(JobLifecycle, StoppingTheServerHandsARunningJobBackToTheQueue) {
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST(JobLifecycle, ALabelIsStoredShownAndFiltersTheListButIsNotPartOfTheCase) {
+  TestServer server;
+  auto c = server.client();
+  json labelled = short_case(0.5);
+  labelled["label"] = "fig4 at 10 ft, try 3";
+  const json a = body_json(post_json(c, "/v1/jobs", labelled));
+  EXPECT_EQ(a["label"], "fig4 at 10 ft, try 3");
+  const json b = body_json(post_json(c, "/v1/jobs", short_case(0.6)));
+  EXPECT_TRUE(b["label"].is_null());
+  const json only = body_json(c.Get("/v1/jobs?label=fig4%20at%2010%20ft%2C%20try%203"));
+  ASSERT_EQ(only["jobs"].size(), 1u) << only.dump();
+  EXPECT_EQ(only["jobs"][0]["id"], a["id"]);
+  // The label does not change the case: the same case, unlabelled, has the same input hash.
+  const json done = wait_for_job(c, a["id"], is_terminal_state);
+  const auto again = post_json(c, "/v1/jobs", short_case(0.5));
+  EXPECT_EQ(body_json(again)["input_hash"], done["input_hash"]);
+  for (const json bad : {json(""), json(7), json(std::string(201, 'x')), json("tab\there")}) {
+    json doc = short_case(0.5);
+    doc["label"] = bad;
+    const auto r = post_json(c, "/v1/jobs", doc);
+    EXPECT_EQ(r->status, 422) << bad;
+    EXPECT_EQ(body_json(r)["field"], "label");
+  }
+}

@@ -43,7 +43,7 @@ TEST(JobStore, EachQueuedJobIsClaimedByExactlyOneWorkerAcrossConnections) {
   for (JobId id : claimed) EXPECT_EQ(claimed.count(id), 1u) << id;
   EXPECT_EQ(a.count_by_state()["running"], 60);
   // Every numbered migration of server/store/migrations was applied (001 jobs, 002 cluster arrays).
-  EXPECT_EQ(a.database().schema_version(), 3);
+  EXPECT_EQ(a.database().schema_version(), 4);
   std::filesystem::remove_all(dir);
 }
 

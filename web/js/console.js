@@ -117,6 +117,7 @@ function readForm() {
 function findInput(field) {
   if (!field) return null;
   const path = String(field).replace(/^\/?(case[./])?/, '').replaceAll('/', '.');
+  if (path === 'label') return $('job-label');
   return inputs.get(path) || null;
 }
 
@@ -189,7 +190,10 @@ async function submit(ev) {
   $('form-banner').className = 'banner';
   $('submit').disabled = true;
   try {
-    const j = await api.submitJob(readForm());
+    const doc = readForm();
+    const label = $('job-label').value.trim();
+    if (label) doc.label = label;
+    const j = await api.submitJob(doc);
     $('form-banner').textContent = `Submitted job ${jobView(j).id}.`;
     $('form-banner').className = 'banner ok';
     follow(j);
@@ -231,11 +235,12 @@ async function refreshJobs() {
       }
       body.append(el('tr', { 'data-job': v.id, 'data-state': v.state },
         el('td', {}, box), el('td', {}, el('code', { text: v.id.slice(0, 12), title: v.id })),
+        el('td', { class: 'small', text: v.label }),
         el('td', { text: [v.kind, v.aero].filter(Boolean).join(' · ') }), el('td', {}, stateTag(v.state), v.error && el('div', { class: 'small muted', text: v.error })),
         el('td', { class: 'num', text: v.progress === null ? '' : `${(100 * v.progress).toFixed(0)} %` }),
         el('td', { class: 'small', text: v.created ? new Date(v.created).toLocaleString() : '' }), actions));
     }
-    if (!list.length) body.append(el('tr', {}, el('td', { colspan: 7, class: 'muted', text: 'No jobs.' })));
+    if (!list.length) body.append(el('tr', {}, el('td', { colspan: 8, class: 'muted', text: 'No jobs.' })));
     $('jobs-banner').textContent = '';
     $('jobs-banner').className = 'banner';
   } catch (err) {

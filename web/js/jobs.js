@@ -27,6 +27,7 @@ export function jobView(j) {
     aero: doc.flow?.aero_model || '',
     preset: job.preset || '',
     cached: Boolean(job.cached),
+    label: typeof job.label === 'string' ? job.label : '',
     created: job.created_at || job.submitted_at || job.created || null,
     error: typeof err === 'string' ? err : (err && (err.message || err.detail || err.kind)) || '',
   };
