@@ -1,9 +1,12 @@
 // flutterlab run / case / fields / presets: the command-line face of the engine.
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <unistd.h>
 
 #include "engine/analysis/run_case.hpp"
 #include "engine/core/errors.hpp"
@@ -19,15 +22,46 @@ using nlohmann::json;
 
 namespace {
 
+bool terminal(int fd) { return ::isatty(fd) == 1; }
+
+/// On a terminal a sentence per field ("flow.mach: must be at most 0.95"); else the problem as JSON.
 int report_input_error(const InvalidInput& e) {
-  std::cerr << server::input_error_json(e).dump() << "\n";
+  if (terminal(STDERR_FILENO)) {
+    for (const InputError& x : e.errors())
+      std::cerr << "error: " << (x.field.empty() ? "" : x.field + ": ") << x.message << "\n";
+    if (e.errors().empty()) std::cerr << "error: " << e.what() << "\n";
+  } else {
+    std::cerr << server::input_error_json(e).dump() << "\n";
+  }
   return 2;
 }
 
 int report_failure(const std::string& kind, const std::string& message) {
-  std::cerr << json{{"status", 500}, {"title", kind}, {"message", message}}.dump() << "\n";
+  if (terminal(STDERR_FILENO)) std::cerr << "error: the run " << kind << ": " << message << "\n";
+  else std::cerr << json{{"status", 500}, {"title", kind}, {"message", message}}.dump() << "\n";
   return 1;
 }
+
+bool wants_help(const Args& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") return true;
+  return false;
+}
+
+bool wants_json(const Args& args) {
+  for (const std::string& a : args)
+    if (a == "--json") return true;
+  return !terminal(STDOUT_FILENO);
+}
+
+const char* case_usage =
+    "  CASE.json          a case document (or {\"preset\": NAME, \"overrides\": {...}})\n"
+    "  --preset NAME      a named case ('flutterlab presets' lists them)\n"
+    "  --set PATH=VALUE   a field on top, e.g. --set flow.mach=0.8 --set speed.ubar=2.5\n"
+    "                     ('flutterlab fields' lists every field with its unit, default and range)\n";
+
+/// Pads `s` to `n` characters.
+std::string pad(const std::string& s, std::size_t n) { return s.size() >= n ? s : s + std::string(n - s.size(), ' '); }
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path tmp = path.string() + ".tmp";
@@ -39,13 +73,23 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::rename(tmp, path);  // readers never see half a file
 }
 
-/// Progress on stderr, at most about twice a second.
+/// Progress on stderr, at most about twice a second: a bar with the stage on a terminal, JSON lines
+/// otherwise.
 ProgressCallback stderr_progress() {
   auto last = std::make_shared<std::chrono::steady_clock::time_point>();
-  return [last](const Progress& p) {
+  const bool bar = terminal(STDERR_FILENO);
+  return [last, bar](const Progress& p) {
     const auto now = std::chrono::steady_clock::now();
-    if (p.fraction < 1.0 && now - *last < std::chrono::milliseconds(500)) return;
+    if (p.fraction < 1.0 && now - *last < std::chrono::milliseconds(bar ? 100 : 500)) return;
     *last = now;
+    if (bar) {
+      const int filled = static_cast<int>(std::lround(30 * std::clamp(p.fraction, 0.0, 1.0)));
+      std::cerr << "\r[" << std::string(filled, '#') << std::string(30 - filled, ' ') << "] " << std::setw(3)
+                << std::lround(100 * p.fraction) << " % " << pad(p.stage, 24);
+      if (std::isfinite(p.tbar)) std::cerr << " tbar " << std::fixed << std::setprecision(2) << p.tbar;
+      std::cerr << std::defaultfloat << "   " << (p.fraction >= 1.0 ? "\n" : "") << std::flush;
+      return;
+    }
     json j = {{"progress", p.fraction}, {"stage", p.stage}};
     if (std::isfinite(p.tbar)) j["tbar"] = p.tbar;
     if (p.iteration >= 0) j["iteration"] = p.iteration;
@@ -56,6 +100,15 @@ ProgressCallback stderr_progress() {
 }  // namespace
 
 int run_command(const Args& args) {
+  if (wants_help(args)) {
+    std::cout << "usage: flutterlab run (CASE.json | --preset NAME) [--set PATH=VALUE]... [--out DIR]\n"
+                 "                      [--format json|csv] [--quiet]\n"
+                 "  runs one case and prints its result (JSON, or the histories as CSV)\n"
+              << case_usage
+              << "  --out DIR          also write result.json, history.csv, each table as CSV and flow.vtk there\n"
+                 "  --quiet            no progress on stderr (a bar on a terminal, JSON lines otherwise)\n";
+    return 0;
+  }
   try {
     const CaseArgs a = parse_case_args(args);
     const simulation::Case c = resolve_case(a);
@@ -88,6 +141,12 @@ int run_command(const Args& args) {
 }
 
 int case_command(const Args& args) {
+  if (wants_help(args)) {
+    std::cout << "usage: flutterlab case (CASE.json | --preset NAME) [--set PATH=VALUE]...\n"
+                 "  prints the canonical case (every field, defaults filled) and runs nothing\n"
+              << case_usage;
+    return 0;
+  }
   try {
     const simulation::Case c = resolve_case(parse_case_args(args));
     std::cout << server::case_to_json(c).dump(2) << "\n";
@@ -97,13 +156,55 @@ int case_command(const Args& args) {
   }
 }
 
-int fields_command(const Args&) {
-  std::cout << server::case_fields_json().dump(2) << "\n";
+int fields_command(const Args& args) {
+  if (wants_help(args)) {
+    std::cout << "usage: flutterlab fields [--json]\n  every case field with its unit, default and range "
+                 "(a table on a terminal, JSON with --json or when piped)\n";
+    return 0;
+  }
+  const json fields = server::case_fields_json();
+  if (wants_json(args)) {
+    std::cout << fields.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << pad("field", 40) << pad("unit", 10) << pad("default", 22) << "range / choices\n";
+  for (const json& f : fields) {
+    std::string range;
+    if (f.contains("choices")) {
+      for (const json& c : f["choices"]) range += (range.empty() ? "" : " | ") + c.get<std::string>();
+    } else {
+      const bool lo = f.contains("minimum") || f.contains("exclusive_minimum");
+      const bool hi = f.contains("maximum") || f.contains("exclusive_maximum");
+      if (lo) range += (f.contains("minimum") ? "[" + f["minimum"].dump() : "(" + f["exclusive_minimum"].dump());
+      else if (hi) range += "(-inf";
+      if (hi) range += ", " + (f.contains("maximum") ? f["maximum"].dump() + "]" : f["exclusive_maximum"].dump() + ")");
+      else if (lo) range += ", inf)";
+    }
+    std::string def = f["default"].is_string() ? f["default"].get<std::string>() : f["default"].dump();
+    if (def.size() > 20) def = def.substr(0, 17) + "...";
+    std::cout << pad(f["path"].get<std::string>(), 40) << pad(f["unit"].get<std::string>(), 10) << pad(def, 22) << range
+              << "\n    " << f["description"].get<std::string>() << "\n";
+  }
   return 0;
 }
 
-int presets_command(const Args&) {
-  std::cout << server::presets_json().dump(2) << "\n";
+int presets_command(const Args& args) {
+  if (wants_help(args)) {
+    std::cout << "usage: flutterlab presets [--json]\n  the named cases (a table on a terminal, JSON with --json "
+                 "or when piped); run one with 'flutterlab run --preset NAME'\n";
+    return 0;
+  }
+  const json presets = server::presets_json();
+  if (wants_json(args)) {
+    std::cout << presets.dump(2) << "\n";
+    return 0;
+  }
+  for (const json& p : presets) {
+    const json& c = p["case"];
+    std::cout << pad(p["name"].get<std::string>(), 22) << pad(c["kind"].get<std::string>(), 16)
+              << c["airfoil"]["name"].get<std::string>() << ", M " << c["flow"]["mach"].dump() << ", "
+              << c["flow"]["aero_model"].get<std::string>() << "\n    " << p["description"].get<std::string>() << "\n";
+  }
   return 0;
 }
 

@@ -136,6 +136,20 @@ int serve_main(const Args& args, jobs::JobRunner runner) {
   }
 }
 
-int serve_command(const Args& args) { return serve_main(args, engine_runner()); }
+int serve_command(const Args& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      std::cout << "usage: flutterlab serve [--host H] [--port P] [--data DIR] [--web DIR | --no-web] [--workers N]\n"
+                   "                        [--token T] [--public-host NAME]... [--max-queued N] [--http-threads N]\n"
+                   "                        [--max-event-streams N] [--header-timeout S] [--body-timeout S] [--access-log]\n"
+                   "                        [--executor local|slurm --shared-dir D [--partition P] [--account A]\n"
+                   "                         [--array-parallel K] [--time-limit T] [--flutterlab-binary PATH]]\n"
+                   "  the REST API (/v1), the job queue and the web pages; defaults: 127.0.0.1:8080, data in ./var,\n"
+                   "  1 worker, 16 HTTP threads, 8 event streams, 5 s for the headers, 10 s for the body.\n"
+                   "  Limits and what is refused: docs/api.md\n";
+      return 0;
+    }
+  return serve_main(args, engine_runner());
+}
 
 }  // namespace flutterlab::cli

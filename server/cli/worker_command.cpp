@@ -12,6 +12,12 @@
 namespace flutterlab::cli {
 
 int worker_command(const Args& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      std::cout << "usage: flutterlab worker [--data DIR] [--workers N]\n"
+                   "  runs the queued jobs of a data folder without serving HTTP (beside a server on the same folder)\n";
+      return 0;
+    }
   block_stop_signals();
   try {
     std::filesystem::path data = "var";

@@ -1,5 +1,6 @@
 #include "server/json/case_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -15,6 +16,31 @@ using simulation::FieldType;
 using simulation::FieldValue;
 
 namespace {
+
+/// The word of `words` closest to `w` by edit distance, when it is close enough to be a typo
+/// (at most a third of the word's letters differ); empty otherwise.
+std::string closest_word(const std::string& w, const std::vector<std::string>& words) {
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  };
+  if (w.size() > 100) return "";
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(1, w.size() / 3) + 1;
+  for (const std::string& x : words)
+    if (const std::size_t d = distance(w, x); d < best_d) best_d = d, best = x;
+  return best;
+}
 
 std::string json_type_name(const json& v) {
   if (v.is_null()) return "null";
@@ -62,7 +88,10 @@ std::variant<FieldValue, std::string> to_field_value(const FieldSpec& f, const j
 void set_one(Case& c, const std::string& path, const json& v, std::vector<InputError>& errors) {
   const FieldSpec* f = simulation::find_case_field(path);
   if (f == nullptr) {
-    errors.push_back({path, "unknown field"});
+    std::vector<std::string> paths;
+    for (const FieldSpec& x : simulation::case_fields()) paths.push_back(x.path);
+    const std::string near = closest_word(path, paths);
+    errors.push_back({path, near.empty() ? "unknown field" : "unknown field; did you mean '" + near + "'?"});
     return;
   }
   auto value = to_field_value(*f, v);
@@ -143,8 +172,14 @@ Case case_from_json(const json& doc) {
     const simulation::Preset* p = name.is_string() ? simulation::find_preset(name.get<std::string>()) : nullptr;
     if (p == nullptr) {
       std::string names;
-      for (const simulation::Preset& x : simulation::presets()) names += (names.empty() ? "" : ", ") + x.name;
-      errors.push_back({"preset", "unknown preset " + name.dump() + "; known: " + names});
+      std::vector<std::string> words;
+      for (const simulation::Preset& x : simulation::presets()) {
+        names += (names.empty() ? "" : ", ") + x.name;
+        words.push_back(x.name);
+      }
+      const std::string near = name.is_string() ? closest_word(name.get<std::string>(), words) : "";
+      errors.push_back({"preset", "unknown preset " + name.dump() + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+                                      "; known: " + names});
       throw InvalidInput(std::move(errors));
     }
     c = p->value;
