@@ -89,3 +89,21 @@ TEST(CaseDocument, EveryPresetIsValid) {
     EXPECT_FALSE(p.description.empty()) << p.name;
   }
 }
+
+TEST(CaseJson, AnUnknownFieldOrPresetNamesTheClosestOneWhenItLooksLikeATypo) {
+  auto message_of = [](const nlohmann::json& doc) {
+    try {
+      flutterlab::server::case_from_json(doc);
+    } catch (const flutterlab::InvalidInput& e) {
+      return e.errors().front().message;
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message_of({{"flow", {{"mahc", 0.8}}}}).find("did you mean 'flow.mach'?"), std::string::npos);
+  EXPECT_NE(message_of({{"structure", {{"x_alhpa", 0.2}}}}).find("did you mean 'structure.x_alpha'?"), std::string::npos);
+  EXPECT_NE(message_of({{"preset", "fig44"}}).find("did you mean 'fig4'?"), std::string::npos);
+  EXPECT_NE(message_of({{"preset", "Fig4"}}).find("did you mean 'fig4'?"), std::string::npos);
+  // Nothing close: no guess.
+  EXPECT_EQ(message_of({{"flow", {{"temperature", 1}}}}), "unknown field");
+  EXPECT_EQ(message_of({{"preset", "wind tunnel model"}}).find("did you mean"), std::string::npos);
+}
