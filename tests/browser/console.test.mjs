@@ -199,6 +199,31 @@ test('from a finished fig4 job to the full-scale panel in two clicks, with the A
   await screenshot(b.page, 'results-full-scale');
 });
 
+test("a job's case goes back into the form, and the form's case can be edited as JSON", async () => {
+  const r = await fetch(`${server.origin}/v1/jobs`, { method: 'POST', headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ kind: 'response', flow: { aero_model: 'theodorsen', mach: 0.42 }, speed: { ubar: 1.7 },
+      timeline: { tbar_end: 2 }, label: 'reload me' }) });
+  const job = await r.json();
+  await b.page.goto(`${server.origin}/console.html`);
+  await b.page.waitForSelector('body[data-ready="true"]');
+  await b.page.locator(`#jobs tr[data-job="${job.id}"] button[data-edit]`).click();
+  await b.page.locator('#form-banner', { hasText: `Loaded job ${job.id}` }).waitFor();
+  assert.equal(await field('flow.mach').inputValue(), '0.42');
+  assert.equal(await field('speed.ubar').inputValue(), '1.7');
+  assert.equal(await b.page.locator('#job-label').inputValue(), 'reload me');
+  // The JSON editor holds the same case; a change applied there reaches the form.
+  await b.page.click('#json-editor summary');
+  const doc = JSON.parse(await b.page.locator('#case-json').inputValue());
+  assert.equal(doc.flow.mach, 0.42);
+  doc.speed.ubar = 2.25;
+  await b.page.fill('#case-json', JSON.stringify(doc));
+  await b.page.click('#json-apply');
+  assert.equal(await field('speed.ubar').inputValue(), '2.25');
+  await b.page.fill('#case-json', '{"speed": ');
+  await b.page.click('#json-apply');
+  assert.match(await b.page.locator('#json-banner').textContent(), /Not JSON/);
+});
+
 test("every request the pages made went to the server's own origin", () => {
   assert.ok(b.requests.some((u) => u.includes('/v1/jobs')));
   assert.ok(b.requests.some((u) => u.includes('/vendor/uplot/uPlot.esm.js')));

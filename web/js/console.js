@@ -225,7 +225,9 @@ async function refreshJobs() {
       const box = el('input', { type: 'checkbox', 'aria-label': `compare job ${v.id}`, checked: ticked.has(v.id) });
       box.addEventListener('change', () => { box.checked ? ticked.add(v.id) : ticked.delete(v.id); compareButton(); });
       const actions = el('td', {});
-      if (v.state === 'succeeded') actions.append(el('a', { href: api.resultsPage(v.id), text: 'results' }));
+      if (v.state === 'succeeded') actions.append(el('a', { href: api.resultsPage(v.id), text: 'results' }), ' ');
+      actions.append(el('button', { type: 'button', text: 'edit', title: 'load this job\'s case into the form',
+        'data-edit': v.id, onclick: () => editJob(v.id) }), ' ');
       if (!FINAL_STATES.has(v.state)) {
         actions.append(el('button', { type: 'button', text: 'cancel', onclick: async () => {
           try { await api.cancelJob(v.id); } catch (err) { $('jobs-banner').textContent = err.message; }
@@ -248,6 +250,23 @@ async function refreshJobs() {
     $('jobs-banner').className = 'banner error';
   }
 }
+/// A job's case back in the form (and its label), to change a field and submit again.
+async function editJob(id) {
+  try {
+    const j = await api.job(id);
+    fillForm(j.case || {});
+    $('job-label').value = j.label || '';
+    $('preset-description').textContent = `The case of job ${id}.`;
+    $('case-json').value = JSON.stringify(readForm(), null, 2);
+    $('form-banner').textContent = `Loaded job ${id}'s case into the form.`;
+    $('form-banner').className = 'banner ok';
+    $('case-form').scrollIntoView({ block: 'start' });
+  } catch (err) {
+    $('jobs-banner').textContent = `Could not load job ${id}: ${err.message}`;
+    $('jobs-banner').className = 'banner error';
+  }
+}
+
 function compareButton() { $('compare').disabled = ticked.size !== 2; }
 
 // --- start ---------------------------------------------------------------------------------------
@@ -261,6 +280,19 @@ async function start() {
   $('jobs-state').addEventListener('change', refreshJobs);
   $('compare').addEventListener('click', () => { const [a, b] = [...ticked]; location.href = api.resultsPage(a, b); });
   $('fields').addEventListener('input', (ev) => { if (ev.target.dataset?.path) setFieldError(ev.target, ''); });
+  const refreshJson = () => { $('case-json').value = JSON.stringify(readForm(), null, 2); };
+  $('json-editor').addEventListener('toggle', () => { if ($('json-editor').open) refreshJson(); });
+  $('json-refresh').addEventListener('click', refreshJson);
+  $('json-apply').addEventListener('click', () => {
+    try {
+      fillForm(JSON.parse($('case-json').value));
+      $('json-banner').textContent = 'Applied to the form.';
+      $('json-banner').className = 'banner ok';
+    } catch (err) {
+      $('json-banner').textContent = `Not JSON: ${err.message}`;
+      $('json-banner').className = 'banner error';
+    }
+  });
   try {
     [fields, presetList] = await Promise.all([api.caseFields(), api.presets().catch(() => [])]);
     buildForm();
