@@ -35,6 +35,25 @@ test("the paper's worked example: 12.4 Hz -> 2.067 Hz, mass x216 (11.4 lb -> 2,4
   await screenshot(b.page, 'calculator-example-vw-eq-2vm');
 });
 
+test("the hinge box marks a run at another Mach number or Ubar than the full-scale condition", async () => {
+  await loadCalculator();
+  await b.page.click('#example-1');
+  await value('omega_alpha').filter({ hasText: /^2\.067$/ }).waitFor();
+  // The worked example flies at 100 ft/s: with a = 1100 ft/s (M 0.09) a Ch from a run at M 0.85
+  // does not hold there. Without a speed of sound the page says the Mach number is not checked.
+  await b.page.fill('#h-run_mach', '0.85');
+  await b.page.locator('#hinge-banner', { hasText: 'not checked' }).waitFor();
+  await b.page.fill('#w-sound', '1100');
+  await b.page.locator('#hinge-out[data-mismatch="true"]').waitFor();
+  assert.match(await b.page.locator('#h-run_mach-err').textContent(), /not similar: the run is at Mach number 0\.85/);
+  assert.match(await b.page.locator('#hinge-banner').textContent(), /Mismatch/);
+  await screenshot(b.page, 'calculator-hinge-mach-mismatch');
+  // Cleared, nothing is marked.
+  await b.page.fill('#h-run_mach', '');
+  await b.page.locator('#hinge-out[data-mismatch="false"]').waitFor();
+  assert.equal((await b.page.locator('#h-run_mach-err').textContent()).trim(), '');
+});
+
 test('the inputs live in the URL: opening the address again gives the same answers', async () => {
   await loadCalculator();
   await b.page.click('#example-2');

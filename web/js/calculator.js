@@ -43,6 +43,13 @@ const HINGE = [
   { key: 'ch', label: 'Hinge moment coefficient Ch' },
   { key: 'power_coefficient', label: 'Power coefficient Ch dβ/dτ̄ (β in rad)' },
   { key: 'average_power_coefficient', label: 'Average power coefficient', optional: true },
+  { key: 'mass_ratio', label: 'The run\'s mass ratio μ', optional: true },
+];
+// What the simulation ran at: checked against the conditions above, never sent as conditions
+// (a Ch from a run at another Mach number or Ubar gives a wrong dimensional number).
+const RUN = [
+  { key: 'run_ubar', label: 'The run\'s Ubar', optional: true },
+  { key: 'run_mach', label: 'The run\'s Mach number', optional: true },
 ];
 const ACTUATOR = [
   { key: 'peak_ch', label: 'Peak |Ch| demanded' },
@@ -305,12 +312,36 @@ function readRows(rows, prefix, objPath) {
   return out;
 }
 
+/// Marks the run's Ubar and Mach where they differ from the full-scale condition's.
+function markRunMismatch(conv) {
+  const w = conv.full_scale?.conditions || {};
+  const mach = w.mach ?? (w.speed?.m_s && w.speed_of_sound?.m_s ? w.speed.m_s / w.speed_of_sound.m_s : undefined);
+  const checks = [['run_mach', mach, 'Mach number'], ['run_ubar', w.ubar ?? conv.ubar, 'Ubar']];
+  const said = [];
+  for (const [key, value, name] of checks) {
+    const given = typed(`h-${key}`);
+    const input = $(`h-${key}`);
+    if (typeof given !== 'number' || typeof value !== 'number') { setFieldError(input, ''); continue; }
+    if (Math.abs(given - value) > 1e-3 * Math.max(1, Math.abs(value))) {
+      const m = `not similar: the run is at ${name} ${fmt(given)}, the full-scale condition above at ${fmt(value)}; its Ch and power do not hold there`;
+      setFieldError(input, m);
+      said.push(m);
+    } else setFieldError(input, '');
+  }
+  $('hinge-out').dataset.mismatch = said.length ? 'true' : 'false';
+  if (said.length) { $('hinge-banner').textContent = `Mismatch: ${said.join('; ')}.`; $('hinge-banner').className = 'banner error'; }
+  else if (typeof typed('h-run_mach') === 'number' && mach === undefined) {
+    $('hinge-banner').textContent = 'The full-scale condition above has no Mach number (give its speed of sound, or the altitude): the run\'s Mach number is not checked.';
+    $('hinge-banner').className = 'banner';
+  }
+}
+
 async function hingePower(model, full, answer, ctl) {
   const body = { ...sides(model, full, answer), ...readRows(HINGE, 'h', '') };
   for (const r of HINGE) fieldInputs.set(r.key, `h-${r.key}`);
   try {
     const conv = await api.scaling('convert', body, { signal: ctl.signal });
-    if (!ctl.signal.aborted) showHinge(conv);
+    if (!ctl.signal.aborted) { showHinge(conv); markRunMismatch(conv); }
   } catch (err) {
     if (err.name === 'AbortError') return;
     showApiError(err, inputForField, $('hinge-banner'));
@@ -451,10 +482,38 @@ function clearOutputs() {
   $('groups').tBodies[0].textContent = '';
 }
 
+// --- a finished job fills the hinge box: its peak Ch, power at τ̄, average power, Ubar, Mach, μ ----
+async function fillJobPicker() {
+  const pick = $('h-job');
+  try {
+    const jobs = await api.listJobs({ state: 'succeeded', limit: 50 });
+    for (const j of jobs) pick.append(el('option', { value: j.id, text: `${j.id} ${j.kind}${j.label ? ` · ${j.label}` : ''}` }));
+  } catch { /* no server list: the picker stays empty */ }
+  pick.addEventListener('change', async () => {
+    if (!pick.value) return;
+    try {
+      const r = await api.result(pick.value);
+      const ch = r.history?.ch || [];
+      const peak = ch.reduce((a, x) => (Math.abs(x) > Math.abs(a) ? x : a), 0);
+      const values = { ch: peak, power_coefficient: r.summary?.power_coefficient_at_tbar, average_power_coefficient: r.summary?.average_power_coefficient,
+        mass_ratio: r.case?.structure?.mu, run_ubar: r.case?.speed?.ubar, run_mach: r.case?.flow?.mach };
+      for (const [k, v] of Object.entries(values)) if ($(`h-${k}`)) $(`h-${k}`).value = typeof v === 'number' ? String(v) : '';
+      $('h-job-link').href = `results.html?job=${encodeURIComponent(pick.value)}`;
+      $('h-job-link').hidden = false;
+      recompute();
+    } catch (err) {
+      $('hinge-banner').textContent = `Could not load job ${pick.value}: ${err.message}`;
+      $('hinge-banner').className = 'banner error';
+    }
+  });
+}
+
 // --- start ---------------------------------------------------------------------------------------
 function start() {
   buildGrid($('inputs'));
   buildSimple($('hinge-inputs'), HINGE, 'h');
+  buildSimple($('hinge-inputs'), RUN, 'h');
+  fillJobPicker();
   buildSimple($('act-inputs'), ACTUATOR, 'a');
   const later = debounce(recompute, 250);
   for (const form of ['calc', 'hinge', 'actuator']) {
