@@ -7,7 +7,7 @@
 
 namespace flutterlab::mesh {
 
-OMeshOptions o_mesh_preset(const std::string& name) {
+std::optional<OMeshOptions> find_o_mesh_preset(std::string_view name) {
   OMeshOptions o;
   if (name == "coarse") {
     o.ni = 64;
@@ -19,9 +19,25 @@ OMeshOptions o_mesh_preset(const std::string& name) {
     o.ni = 256;
     o.nj = 64;
   } else {
-    throw InvalidInput("mesh.preset", "unknown mesh preset '" + name + "': use coarse, paper or fine");
+    return std::nullopt;
   }
   return o;
+}
+
+OMeshOptions o_mesh_preset(const std::string& name) {
+  if (const std::optional<OMeshOptions> o = find_o_mesh_preset(name)) return *o;
+  throw InvalidInput("mesh.preset", "unknown mesh preset '" + name + "': use coarse, paper or fine");
+}
+
+std::vector<InputError> check_o_mesh_size(int ni, int nj) {
+  std::vector<InputError> errors;
+  if (ni < min_o_mesh_ni || ni % 2 != 0)
+    errors.push_back({"mesh.ni", "need an even number of points around, >= " + std::to_string(min_o_mesh_ni) +
+                                     ", got " + std::to_string(ni)});
+  if (nj < min_o_mesh_nj)
+    errors.push_back(
+        {"mesh.nj", "need at least " + std::to_string(min_o_mesh_nj) + " rings, got " + std::to_string(nj)});
+  return errors;
 }
 
 namespace {
@@ -72,8 +88,8 @@ double growth_ratio(double h0, int n, double length) {
 }  // namespace
 
 OMesh make_o_mesh(const geometry::Airfoil& airfoil, const OMeshOptions& o) {
-  if (o.ni < 16 || o.ni % 2 != 0) throw InvalidInput("mesh.ni", "need an even number of points around, >= 16");
-  if (o.nj < 4) throw InvalidInput("mesh.nj", "need at least 4 rings");
+  if (std::vector<InputError> errors = check_o_mesh_size(o.ni, o.nj); !errors.empty())
+    throw InvalidInput(std::move(errors));
   OMesh m;
   m.ni_ = o.ni;
   m.nj_ = o.nj;

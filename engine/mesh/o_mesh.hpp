@@ -10,9 +10,12 @@
 // trailing edges; an extra density bump at the hinge clusters them there. Outwards: geometric
 // growth from a first spacing of 0.6 / ni chords; a ray leaves each surface point along its normal
 // and bends into the radial direction to a far-field point equally spaced in angle.
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "engine/core/errors.hpp"
 #include "engine/core/types.hpp"
 #include "engine/geometry/airfoil.hpp"
 
@@ -29,6 +32,17 @@ struct OMeshOptions {
 /// Presets of DESIGN.md 3.1: coarse 64 x 16, paper 128 x 32 (4,096 nodes; the paper's 4,092),
 /// fine 256 x 64. Throws InvalidInput on mesh.preset for other names.
 OMeshOptions o_mesh_preset(const std::string& name);
+/// The same presets; nullopt for a name that is none of them.
+std::optional<OMeshOptions> find_o_mesh_preset(std::string_view name);
+
+/// Smallest O-mesh make_o_mesh builds: points around and rings out.
+inline constexpr int min_o_mesh_ni = 16;
+inline constexpr int min_o_mesh_nj = 4;
+/// The O-mesh's rules on its size, as input errors on mesh.ni and mesh.nj (empty when both hold):
+/// ni even (coarsen_o_mesh, the multigrid's coarse level, takes every other point around) and
+/// >= min_o_mesh_ni; nj >= min_o_mesh_nj. make_o_mesh throws InvalidInput with these errors, and
+/// simulation::validate reports them when a case is admitted (the one place the rule is written).
+std::vector<InputError> check_o_mesh_size(int ni, int nj);
 
 class OMesh {
  public:

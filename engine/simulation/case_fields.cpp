@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "engine/geometry/airfoil.hpp"
+#include "engine/simulation/case_mesh.hpp"
+#include "engine/structure/typical_section.hpp"
 
 namespace flutterlab::simulation {
 namespace {
@@ -367,6 +369,44 @@ std::vector<FieldSpec> make_case_fields() {
 // The geometry module decides which names are airfoils (one place).
 bool is_known_airfoil_name(const std::string& name) { return geometry::is_known_airfoil(name); }
 
+// The section's kinetic energy (Eq. 1) is positive for every motion only if [M] of Eq. (3) is
+// positive definite; otherwise the document describes no section. Checked when the fields involved
+// have passed their own ranges (each failure there is already named).
+void check_mass_matrix(const Case& c, const std::vector<InputError>& field_errors,
+                       std::vector<InputError>& errors) {
+  static const std::array<std::string_view, 6> involved = {"structure.a_h",     "structure.x_alpha",
+                                                           "structure.r_alpha", "structure.x_beta",
+                                                           "structure.r_beta",  "structure.c_beta"};
+  for (const InputError& e : field_errors)
+    if (std::find(involved.begin(), involved.end(), e.field) != involved.end()) return;
+  const StructureSpec& s = c.structure;
+  structure::SectionParameters p;
+  p.a_h = s.a_h;
+  p.x_alpha = s.x_alpha;
+  p.r_alpha = s.r_alpha;
+  p.x_beta = s.x_beta;
+  p.r_beta = s.r_beta;
+  p.c_beta = s.c_beta;
+  const structure::MassMatrixDefiniteness d = structure::mass_matrix_definiteness(p);
+  if (!d.pitch_plunge) {
+    const std::string m =
+        "the mass matrix [M] of Eq. (3) is not positive definite: its plunge-pitch block needs r_alpha^2 > "
+        "x_alpha^2 (the centre of mass within the radius of gyration about the elastic axis), got x_alpha " +
+        format_number(s.x_alpha) + ", r_alpha " + format_number(s.r_alpha);
+    errors.push_back({"structure.x_alpha", m});
+    errors.push_back({"structure.r_alpha", m});
+  } else if (!d.whole) {
+    const std::string m =
+        "the mass matrix [M] of Eq. (3) is not positive definite: with its flap terms M13 = x_beta, "
+        "M23 = r_beta^2 + x_beta (c_beta - a_h) and M33 = r_beta^2, det [M] must be > 0 (the flap's inertia "
+        "about its hinge large enough for its static moment), got " +
+        format_number(d.determinant) + " (x_beta " + format_number(s.x_beta) + ", r_beta " +
+        format_number(s.r_beta) + ", c_beta " + format_number(s.c_beta) + ", a_h " + format_number(s.a_h) + ")";
+    for (const char* f : {"structure.x_beta", "structure.r_beta", "structure.c_beta", "structure.a_h"})
+      errors.push_back({f, m});
+  }
+}
+
 }  // namespace
 
 std::string FieldSpec::check(const FieldValue& value) const {
@@ -441,8 +481,10 @@ std::vector<InputError> validate(const Case& c) {
     if (std::string m = f.check(f.get(c)); !m.empty()) errors.push_back({f.path, m});
 
   // Rules between fields.
-  const long long nodes = static_cast<long long>(c.mesh.ni) * c.mesh.nj;
-  if (nodes > 300000) errors.push_back({"mesh.ni", "mesh too large: ni x nj must be at most 300,000"});
+  const std::vector<InputError> field_errors = errors;
+  for (InputError& e : check_mesh(c.mesh))
+    errors.push_back(std::move(e));  // the O-mesh's rules, effective size
+  check_mass_matrix(c, field_errors, errors);
   if (c.kind == CaseKind::flutter_sweep && c.sweep.mach.empty())
     errors.push_back({"sweep.mach", "a flutter_sweep needs at least one Mach number"});
   if (c.sensor.x_over_c < 0.0 || c.sensor.x_over_c > 1.0)

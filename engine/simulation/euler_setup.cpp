@@ -3,14 +3,12 @@
 #include <algorithm>
 
 #include "engine/core/types.hpp"
+#include "engine/simulation/case_mesh.hpp"
 
 namespace flutterlab::simulation {
 
 mesh::OMeshOptions euler_mesh_options(const Case& c) {
-  mesh::OMeshOptions o = mesh::o_mesh_preset(c.mesh.preset);
-  if (c.mesh.ni > 0) o.ni = c.mesh.ni;
-  if (c.mesh.nj > 0) o.nj = c.mesh.nj;
-  o.farfield_chords = c.mesh.farfield_chords;
+  mesh::OMeshOptions o = effective_mesh_options(c.mesh);
   o.hinge_x_over_c = hinge_x_over_c(c);
   return o;
 }

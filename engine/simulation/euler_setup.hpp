@@ -9,6 +9,7 @@
 
 namespace flutterlab::simulation {
 
+/// The case's O-mesh (effective_mesh_options of case_mesh.hpp) clustered at the case's hinge.
 mesh::OMeshOptions euler_mesh_options(const Case& c);
 /// Solver options; pitch_axis_x is the caller's (elastic axis or forced-motion axis).
 flow::SolverOptions euler_solver_options(const Case& c, double pitch_axis_x);

@@ -1,6 +1,8 @@
 #include "engine/structure/typical_section.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -15,6 +17,17 @@ Mat3 mass_matrix(const SectionParameters& s) {
       s.x_alpha, s.r_alpha * s.r_alpha, m23,  //
       s.x_beta, m23, r_beta2;
   return M;
+}
+
+MassMatrixDefiniteness mass_matrix_definiteness(const SectionParameters& s) {
+  const Mat3 M = mass_matrix(s);
+  MassMatrixDefiniteness d;
+  const Eigen::Matrix2d M2 = M.topLeftCorner<2, 2>();
+  d.pitch_plunge = M2.llt().info() == Eigen::Success;
+  d.whole = d.pitch_plunge && M.llt().info() == Eigen::Success;
+  d.pitch_plunge_minor = M2.determinant();
+  d.determinant = M.determinant();
+  return d;
 }
 
 Mat3 stiffness_matrix(const SectionParameters& s) {

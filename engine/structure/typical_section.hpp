@@ -33,6 +33,16 @@ struct SectionParameters {
 
 /// [M] of Eq. (3), symmetric positive definite for a physical section.
 Mat3 mass_matrix(const SectionParameters& s);
+/// Whether [M] of Eq. (3) is positive definite, as the Cholesky factorisation of its leading blocks
+/// (Eigen LLT) finds it. A physical section's kinetic energy (Eq. 1) is positive for every motion,
+/// so an indefinite [M] describes no section (and its equations have no meaning).
+struct MassMatrixDefiniteness {
+  bool pitch_plunge = false;        // the leading 2 x 2 block: needs r_alpha^2 > x_alpha^2
+  bool whole = false;               // all of [M]: also needs det [M] > 0 (the flap terms)
+  double pitch_plunge_minor = 0.0;  // r_alpha^2 - x_alpha^2
+  double determinant = 0.0;         // det [M]
+};
+MassMatrixDefiniteness mass_matrix_definiteness(const SectionParameters& s);
 /// [K] of Eq. (6), diagonal: ((omega_h/omega_alpha)^2, r_alpha^2, (omega_beta/omega_alpha)^2 r_beta^2).
 /// (The paper's Eq. 6 writes the plunge entry without the mass factor since [M](1,1) = 1.)
 Mat3 stiffness_matrix(const SectionParameters& s);
