@@ -1,10 +1,19 @@
 #include "engine/analysis/run_case.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
 #include "engine/analysis/closed_loop_summary.hpp"
 #include "engine/analysis/flutter_run.hpp"
 #include "engine/analysis/flutter_sweep_run.hpp"
 #include "engine/analysis/response_damping.hpp"
 #include "engine/analysis/suppression_map_run.hpp"
+#include "engine/core/errors.hpp"
 #include "engine/simulation/case_fields.hpp"
 #include "engine/simulation/closed_loop_run.hpp"
 #include "engine/simulation/forced_run.hpp"
@@ -12,6 +21,60 @@
 #include "engine/simulation/steady_run.hpp"
 
 namespace flutterlab::analysis {
+namespace {
+
+// Summaries that are NaN by design where the quantity does not exist for the run ("not available",
+// null in JSON), and why. Any other NaN summary is a computation that failed on finite data: the
+// result says so in a note.
+struct NotAvailable {
+  std::string_view name, why;
+};
+constexpr NotAvailable not_available_by_design[] = {
+    {"tbar_half", "not suppressed"},
+    {"tbar_half_end", "not suppressed"},
+    {"average_power_coefficient", "not suppressed"},
+    {"average_power_nondimensional", "not suppressed"},
+    {"divergence_ubar_flap_held", "no static divergence"},
+    {"frequency_ratio", "a response too short for a fit"},
+    {"periodicity", "two cycles of the motion or fewer"},
+    {"shock_x_over_c_upper", "no shock"},
+    {"shock_x_over_c_lower", "no shock"},
+    {"shock_upper_min_x_over_c", "no shock"},
+    {"shock_upper_max_x_over_c", "no shock"},
+    {"shock_lower_min_x_over_c", "no shock"},
+    {"shock_lower_max_x_over_c", "no shock"},
+};
+
+}  // namespace
+
+void check_result_numbers(simulation::RunResult& r) {
+  if (r.history)
+    for (const auto& [name, column] : r.history->columns()) {
+      std::size_t n_bad = 0, first_bad = 0;
+      for (std::size_t i = 0; i < column->size(); ++i)
+        if (!std::isfinite((*column)[i]) && n_bad++ == 0) first_bad = i;
+      if (n_bad == 0 || (n_bad == column->size() && std::isnan((*column)[first_bad]))) continue;
+      throw DivergenceError(std::string("the history's ") + name + " is not finite from tbar " +
+                            std::to_string(r.history->tbar[first_bad]) + " (" +
+                            std::to_string((*column)[first_bad]) + ")");
+    }
+  std::vector<std::string> failed;
+  for (const auto& [name, value] : r.summary) {
+    const double* x = std::get_if<double>(&value);
+    if (x == nullptr || std::isfinite(*x)) continue;
+    if (std::isinf(*x))
+      throw DivergenceError("the summary " + name + " is infinite (" + std::to_string(*x) + ")");
+    const bool by_design = std::any_of(std::begin(not_available_by_design), std::end(not_available_by_design),
+                                       [&](const NotAvailable& n) { return n.name == name; });
+    if (!by_design) failed.push_back(name);
+  }
+  if (!failed.empty()) {
+    std::string list;
+    for (const std::string& f : failed) list += (list.empty() ? "" : ", ") + f;
+    r.notes.push_back("not computed (NaN, null in JSON): " + list +
+                      "; the analysis failed on this run's histories");
+  }
+}
 
 simulation::RunResult run_case(const simulation::Case& c, const RunControl& control) {
   using simulation::CaseKind;
@@ -35,6 +98,7 @@ simulation::RunResult run_case(const simulation::Case& c, const RunControl& cont
     case CaseKind::suppression_map: r = run_suppression_map(c, control); break;
   }
   r.kind = c.kind;
+  check_result_numbers(r);
   return r;
 }
 

@@ -6,5 +6,14 @@
 #include "engine/simulation/run_result.hpp"
 
 namespace flutterlab::analysis {
+/// Validates, runs, and checks that the result's numbers mean something (check_result_numbers).
 simulation::RunResult run_case(const simulation::Case& c, const RunControl& control = {});
+
+/// Every history column is finite, or NaN throughout (a column the kind does not record, e.g. the
+/// sensor of a forced run), and no summary number is infinite: otherwise throws DivergenceError naming
+/// the column (and the tbar) or the summary. A NaN summary means "not available" (null in JSON): for
+/// the names that are unavailable by design where the quantity does not exist (tbar_half of a loop
+/// that did not suppress, the shock positions where there is no shock, ...) nothing is added; any
+/// other gets a note saying it could not be computed.
+void check_result_numbers(simulation::RunResult& r);
 }

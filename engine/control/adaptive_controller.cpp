@@ -8,6 +8,7 @@
 
 #include "engine/control/observer_form.hpp"
 #include "engine/control/riccati.hpp"
+#include "engine/core/errors.hpp"
 
 namespace flutterlab::control {
 
@@ -64,6 +65,22 @@ void AdaptiveController::engage() {
   }
 }
 
+std::string AdaptiveController::estimator_failure(double y) const {
+  std::string what =
+      "the controller's ARMA estimate (U-D recursive least squares, Eq. 21) became non-finite at sample " +
+      std::to_string(k_) + " (";
+  what += estimator_.theta().allFinite() ? "" : "coefficients, ";
+  what += estimator_.D().allFinite() ? "" : "covariance factors, ";
+  what += std::isfinite(y) ? "" : "the measurement " + std::to_string(y) + ", ";
+  what += "forgetting factor " + std::to_string(settings_.estimator.forgetting_factor) +
+          ", covariance limit " + std::to_string(settings_.estimator.covariance_limit) + ")";
+  if (!(settings_.estimator.covariance_limit > 0.0) && settings_.estimator.forgetting_factor < 1.0)
+    what +=
+        ": without a covariance limit the covariance grows as lambda^-k while the data do not excite the "
+        "model";
+  return what;
+}
+
 double AdaptiveController::update(double y, double measured_input) {
   // 0. The input that acted over the last period, as measured (it was commanded delay + 1 samples ago).
   const int acted = settings_.delay_samples + 1;
@@ -71,6 +88,8 @@ double AdaptiveController::update(double y, double measured_input) {
     regressor_.set_past_input(acted, measured_input);
   // 1. Estimate with the regressor phi_k of the data before this sample.
   last_error_ = estimator_.update(regressor_.phi(), y);
+  if (!estimator_.theta().allFinite() || !estimator_.D().allFinite() || !std::isfinite(last_error_))
+    throw DivergenceError(estimator_failure(y));
   model_ = ArmaModel::from_theta(settings_.order_m, estimator_.theta());
 
   // 2-3. The command of this sample.

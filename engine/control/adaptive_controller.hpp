@@ -58,6 +58,10 @@ class AdaptiveController {
   /// input now (the flap angle reached): the command of delay_samples + 1 samples ago, which has
   /// been held over the last sample period, enters the regressor as this value instead (they differ
   /// when the actuator's rate or position limit kept the flap from the command).
+  /// Throws DivergenceError (engine/core/errors.hpp) when the estimate stops being numbers (its
+  /// coefficients or covariance factors NaN or inf, e.g. a covariance left to grow as lambda^-k
+  /// without covariance_limit, or a measurement that is not finite): a controller without a model
+  /// cannot go on, and silently commanding zero would report a wrong outcome.
   double update(double y, double measured_input = std::numeric_limits<double>::quiet_NaN());
 
   double sample_period() const { return settings_.sample_period; }
@@ -83,6 +87,7 @@ class AdaptiveController {
  private:
   double learning_command();
   void engage();
+  std::string estimator_failure(double y) const;  // the DivergenceError's message
 
   AdaptiveControllerSettings settings_;
   UdRecursiveLeastSquares estimator_;

@@ -339,10 +339,11 @@ std::vector<FieldSpec> make_case_fields() {
                      "Kinds response and closed_loop: stop once |alpha| exceeds this (the flutter has shown "
                      "itself; a response's damping is fitted to the history so far, a closed loop is not "
                      "suppressed); 0 = run to timeline.tbar_end, except that the trial responses of an Euler "
-                     "flutter search use 10 x |initial.alpha_deg| (at least 5 deg), other Euler runs 15 deg. "
-                     "A flow solution that fails after |alpha| has passed half of it also ends the run there "
-                     "(summary stopped_by_divergence, a note with the failure); below that the failure is "
-                     "the run's error."));
+                     "flutter search use 10 x |initial.alpha_deg| (at least 5 deg), closed loops (either "
+                     "aero_model) and other Euler responses 15 deg. A step that fails (the flow solution, the "
+                     "controller's estimate, or a state that is no longer finite) after |alpha| has passed half "
+                     "of it also ends the run there (summary stopped_by_divergence, a note with the failure); "
+                     "below that the failure is the run's error."));
   f.push_back(number("timeline.power_at_tbar", &Case::timeline, &TimelineSpec::power_at_tbar, "tbar",
                      between(0, 2000), "Also report the power coefficient at this instant (paper: 21)."));
   f.push_back(number_list("map.beta_max_deg", &Case::map, &MapSpec::beta_max_deg, "deg", above_to(0, 30),

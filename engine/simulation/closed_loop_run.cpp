@@ -104,7 +104,7 @@ RunResult run_closed_loop(const Case& c, const RunControl& control, const Closed
   options.history_stride = c.output.history_stride;
   // A loop that has lost the flutter is stopped (stop_alpha_rad), so the answer is "not suppressed",
   // not a divergence.
-  options.stop_alpha_rad = stop_alpha_rad(c);
+  options.stop_alpha_rad = stop_alpha_rad(c, StoppingRun::closed_loop);
   CoupledRun run(std::move(model), options);
 
   // 2. Sensor: scale, then the filter at its ticks (held between ticks).

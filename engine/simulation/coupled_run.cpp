@@ -87,10 +87,11 @@ structure::SectionState initial_state(const Case& c) {
   return s;
 }
 
-double stop_alpha_rad(const Case& c) {
-  const double deg = c.timeline.stop_alpha_deg > 0.0             ? c.timeline.stop_alpha_deg
-                     : c.flow.aero_model == AeroModel::euler ? euler_stop_alpha_deg
-                                                               : 0.0;
+double stop_alpha_rad(const Case& c, StoppingRun run) {
+  const bool default_stop = run == StoppingRun::closed_loop || c.flow.aero_model == AeroModel::euler;
+  const double deg = c.timeline.stop_alpha_deg > 0.0 ? c.timeline.stop_alpha_deg
+                     : default_stop                  ? default_stop_alpha_deg
+                                                     : 0.0;
   return deg * deg_to_rad;
 }
 
@@ -150,11 +151,15 @@ void CoupledRun::record_amplitude_stop(RunResult& r) const {
   if (stopped_by_amplitude())
     r.notes.push_back("the run was stopped at tbar " + std::to_string(tbar()) + ", where |alpha| passed " +
                       std::to_string(options_.stop_alpha_rad * rad_to_deg) + " deg (timeline.stop_alpha_deg)");
-  if (stopped_by_divergence())
-    r.notes.push_back("the run ends at tbar " + std::to_string(tbar()) + ": after |alpha| had reached " +
-                      std::to_string(peak_abs_alpha_ * rad_to_deg) + " deg (beyond half of timeline.stop_alpha_deg, " +
-                      std::to_string(options_.stop_alpha_rad * rad_to_deg) + " deg) the flow solution failed (" +
-                      divergence_ + ")");
+  if (stopped_by_divergence()) {
+    const char* what = divergence_source_ == DivergenceSource::flow         ? "the flow solution failed"
+                       : divergence_source_ == DivergenceSource::controller ? "the controller failed"
+                                                                            : "the coupled state failed";
+    r.notes.push_back(
+        "the run ends at tbar " + std::to_string(tbar()) + ": after |alpha| had reached " +
+        std::to_string(peak_abs_alpha_ * rad_to_deg) + " deg (beyond half of timeline.stop_alpha_deg, " +
+        std::to_string(options_.stop_alpha_rad * rad_to_deg) + " deg) " + what + " (" + divergence_ + ")");
+  }
 }
 
 bool CoupledRun::is_finished() const {
@@ -185,7 +190,12 @@ void CoupledRun::step() {
   }
   // 2. sample: the controller reads the sensor and commands the flap
   if (sample_hook_ && n_steps_ == next_sample_ * steps_per_sample_) {
-    sample_hook_(*this, next_sample_);
+    try {
+      sample_hook_(*this, next_sample_);
+    } catch (const DivergenceError& e) {
+      end_or_throw_divergence(DivergenceSource::controller, e.what());
+      return;
+    }
     ++next_sample_;
   }
   // 3. actuate and advance flow and section together
@@ -197,17 +207,64 @@ void CoupledRun::step() {
       model_->step(dtau_, nullptr);
     }
   } catch (const DivergenceError& e) {
-    if (!(options_.stop_alpha_rad > 0.0 && peak_abs_alpha_ >= 0.5 * options_.stop_alpha_rad)) throw;
-    // The run ends at the last step that succeeded: tau and the history (its rows up to there, at
-    // history_stride) stay; the model's state is not read again.
-    divergence_ = e.what();
+    end_or_throw_divergence(DivergenceSource::flow, e.what());
+    return;
+  }
+  // 4. what the step produced must be numbers (a linear model that overflowed, a flap command that is
+  //    not a number, loads of a flow that failed without noticing)
+  if (const std::string bad = non_finite_motion(); !bad.empty()) {
+    end_or_throw_divergence(DivergenceSource::state, bad + " became non-finite in the step from tbar " +
+                                                         std::to_string(tbar()) + " to " +
+                                                         std::to_string((n_steps_ + 1) * dtau_ / (2.0 * pi)));
     return;
   }
   peak_abs_alpha_ = std::max(peak_abs_alpha_, std::abs(model_->section_state().q(1)));
   ++n_steps_;
   tau_ = static_cast<double>(n_steps_) * dtau_;
   update_sensor();
+  if (!std::isfinite(sensor_)) {
+    const std::string what = "the sensor output became non-finite at tbar " + std::to_string(tbar());
+    --n_steps_;  // the run ends (if it does) at the last step that succeeded
+    tau_ = static_cast<double>(n_steps_) * dtau_;
+    end_or_throw_divergence(DivergenceSource::state, what);
+    return;
+  }
   if (n_steps_ % options_.history_stride == 0 || is_finished()) record();
+}
+
+void CoupledRun::end_or_throw_divergence(DivergenceSource source, const std::string& message) {
+  if (!(options_.stop_alpha_rad > 0.0 && peak_abs_alpha_ >= 0.5 * options_.stop_alpha_rad)) {
+    // The run's error. The flow's own message says where in the flow; this says when in the run.
+    if (source == DivergenceSource::state) throw DivergenceError(message);
+    throw DivergenceError(message + " (coupled run at tbar " + std::to_string(tbar()) + ")");
+  }
+  // The run ends at the last step that succeeded: tau and the history (its rows up to there, at
+  // history_stride) stay; the model's state is not read again.
+  divergence_ = message;
+  divergence_source_ = source;
+}
+
+std::string CoupledRun::non_finite_motion() const {
+  const structure::SectionState& s = model_->section_state();
+  const structure::AeroCoefficients a = model_->loads();
+  static const char* const names[3][3] = {{"xi", "xi rate", "xi acceleration"},
+                                          {"alpha", "alpha rate", "alpha acceleration"},
+                                          {"beta", "beta rate", "beta acceleration"}};
+  std::string bad;
+  auto check = [&](double x, const char* name) {
+    if (!std::isfinite(x))
+      bad += (bad.empty() ? "" : ", ") + std::string(name) + " (" + std::to_string(x) + ")";
+  };
+  for (int k = 0; k < 3; ++k) {
+    check(s.q(k), names[k][0]);
+    check(s.q_rate(k), names[k][1]);
+    check(s.q_accel(k), names[k][2]);
+  }
+  check(a.cl, "cl");
+  check(a.cm, "cm");
+  check(a.ch, "ch");
+  check(beta_command_, "the flap command");
+  return bad;
 }
 
 void CoupledRun::advance_to(double tbar_target, const RunControl& control) {

@@ -132,13 +132,18 @@ structure::SectionParameters section_parameters(const Case& c);
 structure::FlapMode response_flap_mode(const Case& c);
 /// The case's initial disturbance (initial.*) as a section state, radians.
 structure::SectionState initial_state(const Case& c);
-/// |alpha| at which an Euler response or closed loop stops when timeline.stop_alpha_deg is 0 (deg):
-/// far beyond what a controller could recover, and near where the inviscid flow about the pitching
-/// section fails (about 13-14 deg at M 0.85).
-inline constexpr double euler_stop_alpha_deg = 15.0;
-/// The run's CoupledRunOptions::stop_alpha_rad: timeline.stop_alpha_deg, or euler_stop_alpha_deg for
-/// Euler when that is 0 (Theodorsen: no stop).
-double stop_alpha_rad(const Case& c);
+/// |alpha| at which a closed loop (either aerodynamic model) or an Euler response stops when
+/// timeline.stop_alpha_deg is 0 (deg): far beyond what a controller could recover, and near where the
+/// inviscid flow about the pitching section fails (about 13-14 deg at M 0.85). A Theodorsen closed loop
+/// that has lost the flutter would otherwise grow to thousands of degrees, far outside the small
+/// motions the linear model describes.
+inline constexpr double default_stop_alpha_deg = 15.0;
+/// Which run asks for its stop angle (stop_alpha_rad).
+enum class StoppingRun { response, closed_loop };
+/// The run's CoupledRunOptions::stop_alpha_rad: timeline.stop_alpha_deg, or when that is 0
+/// default_stop_alpha_deg for every closed loop and for Euler responses. A Theodorsen response runs to
+/// timeline.tbar_end (its growth rate is the answer; the linear model has no amplitude limit).
+double stop_alpha_rad(const Case& c, StoppingRun run);
 /// The paper's accelerometer scaling: an acceleration d2(z/b)/d(tau)2 times 100 c gamma / a_inf^2
 /// is 200 gamma (M / Ubar)^2 times it (b omega_alpha = M a_inf / Ubar).
 double paper_accelerometer_scale(double mach, double ubar);
@@ -150,9 +155,11 @@ struct CoupledRunOptions {
   int history_stride = 1;          // record every n-th step (the first and the last are recorded)
   bool record_history = true;
   double stop_alpha_rad = 0.0;     // > 0: is_finished() once |alpha| exceeds this (a response that has grown)
-  // With stop_alpha_rad > 0, a flow that fails (DivergenceError) once |alpha| has passed half of it
-  // also ends the run, at the last step that succeeded: a response that has grown that far has
-  // answered (it is unstable, the loop has lost it). Below that the error propagates.
+  // With stop_alpha_rad > 0, a step that fails once |alpha| has passed half of it also ends the run,
+  // at the last step that succeeded: a response that has grown that far has answered (it is unstable,
+  // the loop has lost it). Failing means a DivergenceError of the flow or of the sample hook (the
+  // controller), or a state that stopped being numbers (below). Below half of it, or without a stop
+  // angle, the run throws DivergenceError saying what failed and at which tbar.
 };
 
 /// The loop. Not copyable; owns its aerodynamic model.
@@ -174,12 +181,15 @@ class CoupledRun {
   /// Starts at `state` (driven flap: q(2), q_rate(2), q_accel(2) are the flap's) at tau = 0.
   void initialize(const structure::SectionState& state);
   /// One time step (sample hook first when tau is a sample instant, then the drive, then the model).
+  /// After it the section's q, q', q'', the loads, the flap command and the sensor output are finite:
+  /// where one is not (NaN or inf), the step throws DivergenceError naming it and the tbar, or ends the
+  /// run by the rule of CoupledRunOptions::stop_alpha_rad.
   void step();
   /// Steps until tbar (the end of the step that reaches it), checking cancellation every step.
   void advance_to(double tbar, const RunControl& control = {});
   void advance_to_end(const RunControl& control = {}) { advance_to(options_.tbar_end, control); }
   /// tbar_end reached, |alpha| beyond CoupledRunOptions::stop_alpha_rad (see stopped_by_amplitude),
-  /// or the flow failed beyond half of it (stopped_by_divergence).
+  /// or a step failed beyond half of it (stopped_by_divergence).
   bool is_finished() const;
   bool stopped_by_amplitude() const;
   bool stopped_by_divergence() const { return !divergence_.empty(); }
@@ -214,8 +224,14 @@ class CoupledRun {
   const ResultTable& shocks() const { return shocks_; }
 
  private:
+  enum class DivergenceSource { flow, controller, state };
   void record();
   void update_sensor();
+  /// A step failed: below half the stop angle (or without one) throws DivergenceError, else ends the
+  /// run (stopped_by_divergence) keeping the message for the note.
+  void end_or_throw_divergence(DivergenceSource source, const std::string& message);
+  /// The parts of the model's motion, loads and the flap command that are not finite ("" if none).
+  std::string non_finite_motion() const;
 
   std::unique_ptr<AerodynamicModel> model_;
   CoupledRunOptions options_;
@@ -240,7 +256,8 @@ class CoupledRun {
   ResultTable shocks_;
   bool initialized_ = false;
   double peak_abs_alpha_ = 0.0;  // over the steps taken
-  std::string divergence_;       // the flow's failure that ended the run (stopped_by_divergence)
+  std::string divergence_;       // the failure that ended the run (stopped_by_divergence)
+  DivergenceSource divergence_source_ = DivergenceSource::flow;
 };
 
 }  // namespace flutterlab::simulation

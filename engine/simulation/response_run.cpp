@@ -15,7 +15,7 @@ RunResult run_response(const Case& c, const RunControl& control, SteadyStartCach
   o.tbar_end = c.timeline.tbar_end;
   o.sensor_x_over_c = c.sensor.x_over_c;
   o.history_stride = c.output.history_stride;
-  o.stop_alpha_rad = stop_alpha_rad(c);
+  o.stop_alpha_rad = stop_alpha_rad(c, StoppingRun::response);
   CoupledRun run(make_aerodynamic_model(c, response_flap_mode(c), control, start), o);
   run.initialize(initial_state(c));
   run.advance_to_end(control);

@@ -222,15 +222,22 @@ TEST(ResponseKind, StopsOnceThePitchAmplitudeExceedsTheLimit) {
 
 // A closed loop that loses the flutter (fig3 with Theodorsen aerodynamics and learning seed 18: the
 // rate-limited square wave) stops once |alpha| passes timeline.stop_alpha_deg, says so and is not
-// suppressed; the same case run on is also not suppressed (the stop changes the cost, not the answer).
+// suppressed; the same case run on to a larger angle is also not suppressed (the stop changes the
+// cost, not the answer). Without a stop angle it stops at 15 deg like an Euler loop (run to the end,
+// it used to reach 16,119 deg by tbar 30).
 TEST(ClosedLoopKind, StopsOnceTheLostFlutterExceedsTheLimit) {
   sim::Case c = preset("fig3");
   c.flow.aero_model = sim::AeroModel::theodorsen;
   c.controller.seed = 18;
+  const sim::RunResult by_default = an::run_case(c);
+  EXPECT_FALSE(std::get<bool>(*by_default.find("suppressed")));
+  EXPECT_TRUE(std::get<bool>(*by_default.find("stopped_by_amplitude")));
+  EXPECT_GT(number(by_default, "peak_alpha_deg"), 15.0);
+  EXPECT_LT(number(by_default, "peak_alpha_deg"), 17.0);
+  c.timeline.stop_alpha_deg = 90.0;  // the largest stop angle
   const sim::RunResult full = an::run_case(c);
   ASSERT_FALSE(std::get<bool>(*full.find("suppressed")));
-  EXPECT_FALSE(std::get<bool>(*full.find("stopped_by_amplitude")));
-  ASSERT_GT(number(full, "peak_alpha_deg"), 10.0);
+  ASSERT_GT(number(full, "peak_alpha_deg"), 90.0);
   EXPECT_TRUE(std::get<bool>(*full.find("command_exceeded_limit")));
   c.timeline.stop_alpha_deg = 10.0;
   const sim::RunResult stopped = an::run_case(c);

@@ -3,10 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-
 #include <cmath>
 #include <complex>
+#include <string>
 
+#include "engine/core/errors.hpp"
 #include "engine/core/types.hpp"
 
 namespace flutterlab::control {
@@ -244,4 +245,46 @@ TEST(AdaptiveController, MeasuredInputEqualToTheCommandsChangesNothing) {
   }
 }
 
+}  // namespace flutterlab::control
+
+namespace flutterlab::control {
+namespace {
+
+// Without a covariance limit and with nothing to excite the model (the output stays zero once the
+// learning motion is over), the U-D factors grow as lambda^-k until they overflow: the estimate is
+// no longer numbers, and the controller says so instead of commanding zero for the rest of the run.
+TEST(AdaptiveController, EstimateThatStopsBeingNumbersThrowsDivergenceSayingWhatAndWhen) {
+  AdaptiveControllerSettings s = test_settings();
+  s.estimator = {0.5, 1e6, 0.0};  // lambda 0.5, no covariance limit
+  AdaptiveController c(s);
+  long k = 0;
+  try {
+    for (; k < 5000; ++k) {
+      const double u = c.update(0.0);
+      ASSERT_TRUE(std::isfinite(u)) << k;
+    }
+    FAIL() << "expected a DivergenceError";
+  } catch (const DivergenceError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("became non-finite at sample " + std::to_string(k)), std::string::npos) << m;
+    EXPECT_NE(m.find("covariance"), std::string::npos) << m;
+    EXPECT_NE(m.find("forgetting factor 0.5"), std::string::npos) << m;
+  }
+  // 2^-k from 1e6 passes the largest double after about 1,000 samples.
+  EXPECT_GT(k, 900);
+  EXPECT_LT(k, 1100);
+
+  // The same with the limit (the presets' 1e8) runs on.
+  s.estimator.covariance_limit = 1e8;
+  AdaptiveController limited(s);
+  for (int j = 0; j < 5000; ++j) ASSERT_TRUE(std::isfinite(limited.update(0.0)));
+}
+
+TEST(AdaptiveController, MeasurementThatIsNotANumberThrowsDivergence) {
+  AdaptiveController c(test_settings());
+  c.update(0.01);
+  EXPECT_THROW(c.update(std::nan("")), DivergenceError);
+}
+
+}  // namespace
 }  // namespace flutterlab::control

@@ -1,13 +1,17 @@
 // The coupled loop: wind-off energy, Theodorsen growth equal to the state matrix's eigenvalue, a
 // driven flap that replays a free flap's motion, sample hooks, perturbations, the history contract.
+#include "engine/simulation/coupled_run.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
 
 #include "engine/core/errors.hpp"
 #include "engine/linear_aero/wagner_finite_state.hpp"
-#include "engine/simulation/coupled_run.hpp"
 
 namespace sim = flutterlab::simulation;
 namespace st = flutterlab::structure;
@@ -261,4 +265,119 @@ TEST(CoupledRun, FlowFailureBeyondHalfTheStopAngleEndsTheRunWithItsHistory) {
 
   EXPECT_THROW(run_failing_flutter(20.0, tbar), flutterlab::DivergenceError);  // fails below 10 deg
   EXPECT_THROW(run_failing_flutter(0.0, tbar), flutterlab::DivergenceError);   // no stop angle
+}
+
+namespace {
+// A model whose state stops being numbers (as an overflowing linear model's or a broken flow's
+// would) once |alpha| passes `breaks_beyond`: Theodorsen's otherwise.
+class NonFiniteAtLargePitch : public sim::AerodynamicModel {
+ public:
+  NonFiniteAtLargePitch(std::unique_ptr<sim::AerodynamicModel> inner, double breaks_beyond)
+      : inner_(std::move(inner)), breaks_beyond_(breaks_beyond) {}
+  std::string_view name() const override { return inner_->name(); }
+  const st::SectionDynamics& section() const override { return inner_->section(); }
+  double preferred_dtau() const override { return inner_->preferred_dtau(); }
+  void initialize(const st::SectionState& state) override {
+    inner_->initialize(state);
+    state_ = inner_->section_state();
+  }
+  void step(double dtau, const st::FlapTrajectory* flap) override {
+    inner_->step(dtau, flap);
+    state_ = inner_->section_state();
+    if (std::abs(state_.alpha()) > breaks_beyond_) state_.q_rate(1) = std::numeric_limits<double>::infinity();
+  }
+  void set_section_rates(const Eigen::Vector3d& q_rate) override { inner_->set_section_rates(q_rate); }
+  const st::SectionState& section_state() const override { return state_; }
+  st::AeroCoefficients loads() const override { return inner_->loads(); }
+
+ private:
+  std::unique_ptr<sim::AerodynamicModel> inner_;
+  double breaks_beyond_;
+  st::SectionState state_;
+};
+
+sim::RunResult run_breaking_flutter(double stop_alpha_deg, double& ended_at_tbar) {
+  sim::CoupledRunOptions o;
+  o.tbar_end = 200.0;
+  o.stop_alpha_rad = stop_alpha_deg * pi / 180;
+  sim::CoupledRun run(
+      std::make_unique<NonFiniteAtLargePitch>(
+          sim::make_theodorsen_model(paper_64a006(35.05), 3.5, st::FlapMode::free), 6.0 * pi / 180),
+      o);
+  st::SectionState s0;
+  s0.q(1) = 0.5 * pi / 180;
+  run.initialize(s0);
+  run.advance_to_end();
+  ended_at_tbar = run.tbar();
+  sim::RunResult r;
+  r.history = run.take_history();
+  run.record_amplitude_stop(r);
+  return r;
+}
+}  // namespace
+
+// A state that is no longer finite is the run's error, naming what and when, like a flow that fails;
+// beyond half the stop angle it ends the run at the last good step, by the same rule.
+TEST(CoupledRun, StateThatStopsBeingNumbersFailsNamingWhatAndWhenOrEndsBeyondHalfTheStopAngle) {
+  double tbar = 0.0;
+  try {
+    run_breaking_flutter(0.0, tbar);
+    FAIL() << "expected a DivergenceError";
+  } catch (const flutterlab::DivergenceError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("alpha rate (inf)"), std::string::npos) << m;
+    EXPECT_NE(m.find("became non-finite in the step from tbar "), std::string::npos) << m;
+  }
+  EXPECT_THROW(run_breaking_flutter(20.0, tbar), flutterlab::DivergenceError);  // breaks below 10 deg
+
+  const sim::RunResult r = run_breaking_flutter(10.0, tbar);
+  EXPECT_TRUE(r.number("stopped_by_divergence"));
+  EXPECT_FALSE(r.number("stopped_by_amplitude"));
+  ASSERT_TRUE(r.history.has_value());
+  EXPECT_NEAR(r.history->tbar.back(), tbar, 1e-12);
+  for (const auto& [name, column] : r.history->columns())
+    for (double x : *column) ASSERT_TRUE(std::isfinite(x)) << name;
+  double peak = 0.0;
+  for (double a : r.history->alpha_deg) peak = std::max(peak, std::abs(a));
+  EXPECT_GT(peak, 5.0);
+  EXPECT_LE(peak, 6.0);  // the broken step is not in the history
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes.back().find("the coupled state failed"), std::string::npos) << r.notes.back();
+  EXPECT_NE(r.notes.back().find("alpha rate (inf)"), std::string::npos) << r.notes.back();
+}
+
+// A controller (the sample hook) that fails is the run's error with the run's tbar.
+TEST(CoupledRun, SampleHookDivergenceFailsWithTheTbar) {
+  sim::CoupledRunOptions o;
+  o.tbar_end = 10.0;
+  sim::CoupledRun run(sim::make_theodorsen_model(paper_64a006(60.0), 2.0, st::FlapMode::driven), o);
+  run.set_sample_hook(0.4 * pi, [](sim::CoupledRun&, long k) {
+    if (k == 7) throw flutterlab::DivergenceError("the estimate failed");
+  });
+  run.initialize(st::SectionState{});
+  try {
+    run.advance_to_end();
+    FAIL() << "expected a DivergenceError";
+  } catch (const flutterlab::DivergenceError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("the estimate failed (coupled run at tbar 1.4"), std::string::npos) << m;
+  }
+}
+
+// The closed loops of either model stop at the default 15 deg; Theodorsen responses run to the end
+// (their growth rate is the answer), Euler responses stop there too.
+TEST(CoupledRun, DefaultStopAngleHoldsForEveryClosedLoopAndForEulerResponses) {
+  sim::Case c;
+  for (sim::AeroModel m : {sim::AeroModel::euler, sim::AeroModel::theodorsen}) {
+    c.flow.aero_model = m;
+    EXPECT_NEAR(sim::stop_alpha_rad(c, sim::StoppingRun::closed_loop), 15.0 * pi / 180, 1e-15);
+    c.timeline.stop_alpha_deg = 40.0;
+    EXPECT_NEAR(sim::stop_alpha_rad(c, sim::StoppingRun::closed_loop), 40.0 * pi / 180, 1e-15);
+    EXPECT_NEAR(sim::stop_alpha_rad(c, sim::StoppingRun::response), 40.0 * pi / 180, 1e-15);
+    c.timeline.stop_alpha_deg = 0.0;
+  }
+  c.flow.aero_model = sim::AeroModel::euler;
+  EXPECT_NEAR(sim::stop_alpha_rad(c, sim::StoppingRun::response), 15.0 * pi / 180, 1e-15);
+  c.flow.aero_model = sim::AeroModel::theodorsen;
+  EXPECT_EQ(sim::stop_alpha_rad(c, sim::StoppingRun::response), 0.0);
 }

@@ -1,0 +1,101 @@
+// run_case's promise about the numbers of a result: histories finite (or not recorded), no infinite
+// summary, a NaN summary only where the quantity does not exist for the run (or with a note); a run
+// whose state stops being numbers fails with the reason instead of succeeding with nulls.
+#include "engine/analysis/run_case.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "engine/core/errors.hpp"
+#include "engine/simulation/presets.hpp"
+
+namespace flutterlab::analysis {
+namespace {
+
+using simulation::RunResult;
+
+// The 64A006 section far above its flutter speed with Theodorsen's aerodynamics grows by e every
+// 0.62 tbar (Ubar 4: exact growth 1.606 per tbar); a response has no stop angle, so the state passes
+// the largest double near tbar 440. Before, the run "succeeded" with nulls from there on.
+TEST(RunCase, TheodorsenResponseThatOverflowsFailsSayingWhatBecameNonFiniteAndWhen) {
+  simulation::Case c = simulation::find_preset("open_loop_64a006")->value;
+  c.speed.ubar = 4.0;
+  c.timeline.tbar_end = 600.0;
+  try {
+    run_case(c);
+    FAIL() << "expected a DivergenceError";
+  } catch (const DivergenceError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("became non-finite in the step from tbar 4"), std::string::npos) << m;  // tbar 4xx
+  }
+  c.timeline.tbar_end = 100.0;  // the same run, shorter: finite, and it succeeds
+  const RunResult r = run_case(c);
+  EXPECT_GT(r.number("peak_alpha_deg"), 1e30);
+}
+
+// The sample of the hardening issue: a Theodorsen closed loop with forgetting factor 0.5 loses the
+// flutter. It used to run to tbar 30 and 11,808 deg; it stops at the stop angle like an Euler loop.
+TEST(RunCase, LostTheodorsenClosedLoopStopsAtTheStopAngle) {
+  simulation::Case c = simulation::find_preset("fig4")->value;
+  c.flow.aero_model = simulation::AeroModel::theodorsen;
+  c.controller.forgetting_factor = 0.5;
+  const RunResult r = run_case(c);
+  EXPECT_EQ(r.number("suppressed"), 0.0);
+  EXPECT_EQ(r.number("stopped_by_amplitude"), 1.0);
+  EXPECT_EQ(r.number("stopped_by_divergence"), 0.0);
+  EXPECT_GT(r.number("peak_alpha_deg"), 15.0);
+  EXPECT_LT(r.number("peak_alpha_deg"), 16.0);
+  EXPECT_LT(r.history->tbar.back(), 30.0);
+  bool noted = false;
+  for (const std::string& n : r.notes)
+    noted = noted || n.find("timeline.stop_alpha_deg") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+RunResult result_with_history() {
+  RunResult r;
+  r.history.emplace();
+  for (int i = 0; i < 4; ++i) {
+    for (auto* column : {&r.history->tbar, &r.history->xi, &r.history->alpha_deg, &r.history->beta_deg,
+                         &r.history->cl, &r.history->cm, &r.history->ch})
+      column->push_back(0.1 * i);
+    for (auto* column : {&r.history->beta_cmd_deg, &r.history->sensor, &r.history->power_coefficient})
+      column->push_back(std::numeric_limits<double>::quiet_NaN());  // not recorded (a forced run's)
+  }
+  return r;
+}
+
+TEST(RunCase, ResultNumbersAreFiniteOrNotAvailableByDesign) {
+  RunResult ok = result_with_history();
+  ok.set("cl_max", 0.3);
+  ok.set("periodicity", std::numeric_limits<double>::quiet_NaN());  // by design: too few cycles
+  ok.set("suppressed", false);
+  EXPECT_NO_THROW(check_result_numbers(ok));
+  EXPECT_TRUE(ok.notes.empty());
+
+  RunResult partly = result_with_history();
+  partly.history->alpha_deg[2] = std::numeric_limits<double>::infinity();
+  try {
+    check_result_numbers(partly);
+    FAIL() << "expected a DivergenceError";
+  } catch (const DivergenceError& e) {
+    EXPECT_NE(std::string(e.what()).find("alpha_deg is not finite from tbar 0.2"), std::string::npos)
+        << e.what();
+  }
+
+  RunResult infinite = result_with_history();
+  infinite.set("peak_alpha_deg", std::numeric_limits<double>::infinity());
+  EXPECT_THROW(check_result_numbers(infinite), DivergenceError);
+
+  RunResult failed = result_with_history();
+  failed.set("growth_rate_per_tbar", std::numeric_limits<double>::quiet_NaN());  // not by design
+  check_result_numbers(failed);
+  ASSERT_EQ(failed.notes.size(), 1u);
+  EXPECT_NE(failed.notes[0].find("growth_rate_per_tbar"), std::string::npos) << failed.notes[0];
+}
+
+}  // namespace
+}  // namespace flutterlab::analysis
