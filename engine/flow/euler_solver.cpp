@@ -319,6 +319,35 @@ double EulerSolver::explicit_time_step() const {
   return dt;
 }
 
+double largest_wave_speed(double mach) {
+  // c^2 + k q^2 = 1 + k M^2 with k = (gamma - 1) / 2; by Cauchy-Schwarz q + c <= sqrt((1 + 1/k)(k q^2 +
+  // c^2)).
+  const double k = 0.5 * (gamma_gas - 1.0);
+  return std::sqrt((1.0 + k) / k * (1.0 + k * mach * mach));
+}
+
+double explicit_time_step_lower_bound(const mesh::OMesh& m, const std::vector<Vec2>& x, double cfl_explicit,
+                                      double mach) {
+  const mesh::EdgeTopology topo = mesh::make_edge_topology(m);
+  const mesh::FaceGeometry g = mesh::compute_face_geometry(m, topo, x);
+  const std::vector<double> V = mesh::compute_dual_areas(m, topo, x);
+  std::vector<double> faces(V.size(), 0.0);  // sum of |n| over each node's dual faces
+  for (int e = 0; e < topo.n_edges(); ++e) {
+    const double len = g.edge_normal[e].norm();
+    faces[topo.a[e]] += len;
+    faces[topo.b[e]] += len;
+  }
+  for (int i = 0; i < m.ni(); ++i) {
+    faces[m.node(i, 0)] += g.wall_normal[i].norm();
+    faces[m.node(i, m.nj() - 1)] += g.far_normal[i].norm();
+  }
+  const double largest_q_plus_c = largest_wave_speed(mach);
+  double dt = 1e300;
+  for (std::size_t n = 0; n < V.size(); ++n)
+    dt = std::min(dt, cfl_explicit * V[n] / (largest_q_plus_c * faces[n]));
+  return dt;
+}
+
 void EulerSolver::step_explicit(double dt, const StageCallback& on_stage) {
   const std::size_t nn = U_.size();
   const std::vector<Vec2> x_n = x_;

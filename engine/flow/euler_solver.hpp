@@ -112,6 +112,19 @@ struct FlowSnapshot {
   std::vector<Conserved> farfield_states;
 };
 
+/// A lower bound of EulerSolver::explicit_time_step() on the mesh at node positions x, for any flow
+/// whose total enthalpy is the freestream's (a steady Euler flow's, shocks included, to the
+/// discretisation error), without solving it. The step is min over nodes of cfl_explicit V_n /
+/// lambda_n, lambda_n = sum over the node's dual faces of |u.n - w| + c |n| <= (q + c)_max sum |n|
+/// (faces at rest); with c^2 + (gamma - 1)/2 q^2 = 1 + (gamma - 1)/2 M^2 (in a_inf^2) the largest
+/// q + c is sqrt((gamma + 1)/(gamma - 1) (1 + (gamma - 1)/2 M^2)): 2.62 at M 0.85, where the
+/// freestream's is 1.85. How far below the real step the bound lies depends on the flow at the
+/// node that limits the step (tests/engine/analysis/work_estimate_test.cpp measures it).
+double explicit_time_step_lower_bound(const mesh::OMesh& mesh, const std::vector<Vec2>& x,
+                                      double cfl_explicit, double mach);
+/// The largest q + c (in a_inf) of a flow with the freestream's total enthalpy at Mach `mach`.
+double largest_wave_speed(double mach);
+
 class EulerSolver {
  public:
   EulerSolver(const geometry::Airfoil& airfoil, const mesh::OMeshOptions& mesh_options, const SolverOptions& options);

@@ -86,6 +86,12 @@ control::ActuatorLimits actuator_limits(const Case& c) {
 
 }  // namespace
 
+double closed_loop_time_step(const Case& c, double preferred_dtau) {
+  const double tick = c.controller.sample_period_tau / c.sensor.filter_steps_per_sample;
+  const long steps_per_tick = std::max(1L, static_cast<long>(std::ceil(tick / preferred_dtau - 1e-9)));
+  return tick / static_cast<double>(steps_per_tick);
+}
+
 RunResult run_closed_loop(const Case& c, const RunControl& control, const ClosedLoopOptions& loop) {
   const double Te = c.controller.sample_period_tau;
   const int filter_ticks = c.sensor.filter_steps_per_sample;
@@ -96,10 +102,9 @@ RunResult run_closed_loop(const Case& c, const RunControl& control, const Closed
       c.actuator.drive == ActuatorDrive::spring ? structure::FlapMode::spring_driven : structure::FlapMode::driven;
   std::unique_ptr<AerodynamicModel> model = make_aerodynamic_model(c, flap_mode, control, loop.steady_start);
   const double tick = Te / filter_ticks;
-  const long steps_per_tick = std::max(1L, static_cast<long>(std::ceil(tick / model->preferred_dtau() - 1e-9)));
   CoupledRunOptions options;
   options.tbar_end = c.timeline.tbar_end;
-  options.dtau = tick / static_cast<double>(steps_per_tick);
+  options.dtau = closed_loop_time_step(c, model->preferred_dtau());
   options.sensor_x_over_c = c.sensor.x_over_c;
   options.history_stride = c.output.history_stride;
   // A loop that has lost the flutter is stopped (stop_alpha_rad), so the answer is "not suppressed",

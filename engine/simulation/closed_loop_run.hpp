@@ -18,6 +18,9 @@ struct ClosedLoopOptions {
   /// identified model's poles in it are a quarter of a Theodorsen run).
   bool samples_table = true;
 };
+/// The closed loop's time step in tau: the model's preferred step shortened so that a whole number of
+/// steps fills each filter tick Te / sensor.filter_steps_per_sample (and so each sample period Te).
+double closed_loop_time_step(const Case& c, double preferred_dtau);
 simulation::RunResult run_closed_loop(const simulation::Case& c, const RunControl& control,
                                       const ClosedLoopOptions& options = {});
 }

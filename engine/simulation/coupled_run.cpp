@@ -25,8 +25,7 @@ class LinearSectionModel final : public AerodynamicModel {
     return aero_ == linear_aero::SectionAero::jones ? "theodorsen" : "none";
   }
   const structure::SectionDynamics& section() const override { return section_; }
-  // The update is exact for any step; 100 steps per tbar resolves the histories and the sensor.
-  double preferred_dtau() const override { return 2.0 * pi / 100.0; }
+  double preferred_dtau() const override { return 2.0 * pi / linear_model_steps_per_tbar; }
   void initialize(const structure::SectionState& state) override { system_.set_state(state); }
   void step(double dtau, const structure::FlapTrajectory* flap) override { system_.step(dtau, flap); }
   void set_section_rates(const Eigen::Vector3d& q_rate) override { system_.set_rates(q_rate); }

@@ -103,6 +103,9 @@ class AerodynamicModel {
   }
 };
 
+/// Steps per tbar of the Theodorsen and wind-off models (their preferred_dtau is 2 pi / this): the
+/// update is exact for any step; this resolves the histories and the sensor.
+inline constexpr int linear_model_steps_per_tbar = 100;
 /// Theodorsen's aerodynamics in time: R. T. Jones' two-lag finite-state form, advanced exactly
 /// (matrix exponential) over each step (engine/linear_aero/wagner_finite_state.hpp).
 std::unique_ptr<AerodynamicModel> make_theodorsen_model(const structure::SectionParameters& s, double ubar,

@@ -46,9 +46,7 @@ class EulerAeroModel final : public AerodynamicModel {
   const structure::SectionDynamics& section() const override { return section_; }
 
   double preferred_dtau() const override {
-    if (dual_) return 2.0 * pi / std::max(1, steps_per_tbar_);
-    // A whole number of explicit steps per tbar, none above the stable step.
-    return 2.0 * pi / std::ceil(2.0 * pi / stable_dtau_ - 1e-9);
+    return euler_preferred_dtau(dual_, steps_per_tbar_, stable_dtau_);
   }
 
   void initialize(const SectionState& state) override {
@@ -82,7 +80,7 @@ class EulerAeroModel final : public AerodynamicModel {
     if (dual_) {
       step_dual_time(dtau, trajectory);
     } else {
-      const int n = std::max(1, static_cast<int>(std::ceil(dtau / stable_dtau_ - 1e-9)));
+      const int n = euler_explicit_substeps(dtau, stable_dtau_);
       const double h = dtau / n;
       for (int k = 0; k < n; ++k) {
         if (k > 0) control_.check_cancelled();
@@ -240,6 +238,16 @@ class EulerAeroModel final : public AerodynamicModel {
 };
 
 }  // namespace
+
+double euler_preferred_dtau(bool dual_time, int steps_per_tbar, double stable_dtau) {
+  if (dual_time) return 2.0 * pi / std::max(1, steps_per_tbar);
+  // A whole number of explicit steps per tbar, none above the stable step.
+  return 2.0 * pi / std::ceil(2.0 * pi / stable_dtau - 1e-9);
+}
+
+int euler_explicit_substeps(double dtau, double stable_dtau) {
+  return std::max(1, static_cast<int>(std::ceil(dtau / stable_dtau - 1e-9)));
+}
 
 std::unique_ptr<AerodynamicModel> make_euler_model(const Case& c, FlapMode flap, const RunControl& control,
                                                    SteadyStartCache* start) {

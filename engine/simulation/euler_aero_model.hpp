@@ -39,8 +39,16 @@ namespace flutterlab::simulation {
 /// The Euler model of case `c` (airfoil, mesh, flow, numerics, structure, speed), flap free or
 /// driven; the steady start is solved here at the case's initial pose (and again in initialize if
 /// the state given there is another pose), or taken from `start` when it holds one at that pose
-/// (see SteadyStartCache: only for cases that differ in speed, controller and actuator alone). `control` is checked
-/// during the steady solves and the explicit sub-steps (CoupledRun checks it every step).
+/// (see SteadyStartCache: only for cases that differ in speed, controller and actuator alone). `control` is
+/// checked during the steady solves and the explicit sub-steps (CoupledRun checks it every step). The step an
+/// Euler model prefers, in tau: dual time 2 pi / numerics.steps_per_tbar; explicit, the largest whole
+/// fraction of a tbar not longer than the flow's stable step `stable_dtau` (its
+/// EulerSolver::explicit_time_step at the start, in tau). A step the caller asks for that is longer
+/// than stable_dtau is split into euler_explicit_substeps equal sub-steps.
+double euler_preferred_dtau(bool dual_time, int steps_per_tbar, double stable_dtau);
+/// Explicit sub-steps of one coupled step dtau: ceil(dtau / stable_dtau).
+int euler_explicit_substeps(double dtau, double stable_dtau);
+
 std::unique_ptr<AerodynamicModel> make_euler_model(const Case& c, structure::FlapMode flap,
                                                    const RunControl& control = {},
                                                    SteadyStartCache* start = nullptr);
