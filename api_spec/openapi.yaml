@@ -1165,6 +1165,12 @@ components:
             max_header_bytes:
               type: integer
               description: request line and headers, bytes (431 past it)
+            max_node_updates:
+              type: number
+              description: a job's work budget, node updates (422 past it, naming the fields it grows with)
+            max_time_steps:
+              type: number
+              description: a job's budget of time steps over all its runs
             max_reading_connections:
               type: integer
               description: connections that may wait for or read a request at once; past it the oldest is closed
@@ -1742,9 +1748,11 @@ components:
               description: "Kinds response and closed_loop: stop once |alpha| exceeds this (the flutter has shown itself; a
                 response's damping is fitted to the history so far, a closed loop is not suppressed); 0 = run
                 to timeline.tbar_end, except that the trial responses of an Euler flutter search use 10 x
-                |initial.alpha_deg| (at least 5 deg), other Euler runs 15 deg. A flow solution that fails
-                after |alpha| has passed half of it also ends the run there (summary stopped_by_divergence, a
-                note with the failure); below that the failure is the run's error. Unit: deg."
+                |initial.alpha_deg| (at least 5 deg), closed loops (either aero_model) and other Euler
+                responses 15 deg. A step that fails (the flow solution, the controller's estimate, or a state
+                that is no longer finite) after |alpha| has passed half of it also ends the run there (summary
+                stopped_by_divergence, a note with the failure); below that the failure is the run's error.
+                Unit: deg."
               type: number
               minimum: 0
               maximum: 90

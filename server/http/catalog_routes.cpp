@@ -52,6 +52,8 @@ void register_catalog_routes(GuardedServer& server, RouteContext& ctx) {
                 {{"max_body_bytes", ctx.options->max_body_bytes},
                  {"max_queued", l.max_queued},
                  {"max_mesh_nodes", l.max_mesh_nodes},
+                 {"max_node_updates", l.max_node_updates},
+                 {"max_time_steps", l.max_time_steps},
                  {"max_tbar_end", l.max_tbar_end},
                  {"max_sync_tbar_end", l.max_sync_tbar_end},
                  {"max_event_streams", ctx.options->max_event_streams},

@@ -1,6 +1,8 @@
 #include "server/jobs/job_service.hpp"
 
+#include "engine/analysis/work_estimate.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/simulation/case_mesh.hpp"
 #include "engine/core/version.hpp"
 #include "engine/simulation/case_fields.hpp"
 #include "server/jobs/case_hash.hpp"
@@ -11,31 +13,37 @@ namespace flutterlab::jobs {
 
 namespace {
 std::string format_number(double x) {
-  std::string s = std::to_string(x);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
 }
 }  // namespace
 
-long long effective_mesh_nodes(const simulation::MeshSpec& m) {
-  long long ni = 128, nj = 32;  // paper
-  if (m.preset == "coarse") ni = 64, nj = 16;
-  if (m.preset == "fine") ni = 256, nj = 64;
-  if (m.ni > 0) ni = m.ni;
-  if (m.nj > 0) nj = m.nj;
-  return ni * nj;
-}
-
 void check_limits(const simulation::Case& c, const ServiceLimits& limits) {
   std::vector<InputError> errors;
-  if (const long long nodes = effective_mesh_nodes(c.mesh); nodes > limits.max_mesh_nodes)
+  if (const long long nodes = simulation::effective_mesh_node_count(c.mesh); nodes > limits.max_mesh_nodes)
     errors.push_back({"mesh.ni", "mesh of " + std::to_string(nodes) + " nodes (ni x nj) exceeds this server's limit of " +
                                      std::to_string(limits.max_mesh_nodes)});
   if (c.timeline.tbar_end > limits.max_tbar_end)
     errors.push_back({"timeline.tbar_end", "simulated time " + format_number(c.timeline.tbar_end) +
                                                " exceeds this server's limit of " + format_number(limits.max_tbar_end)});
   if (!errors.empty()) throw InvalidInput(std::move(errors));
+  // The whole job: a case of modest mesh and time can still ask for hours (a map of many seeds).
+  const analysis::WorkEstimate w = analysis::estimate_work(c);
+  auto refuse = [&](const std::string& what) {
+    std::string names;
+    for (const std::string& f : w.fields) names += (names.empty() ? "" : ", ") + f;
+    for (const std::string& f : w.fields) errors.push_back({f, what + "; it grows with " + names});
+    if (errors.empty()) errors.push_back({"kind", what});
+    throw InvalidInput(std::move(errors));
+  };
+  if (w.node_updates > limits.max_node_updates)
+    refuse("this job would take up to " + format_number(w.node_updates) + " node updates (" +
+           format_number(w.runs) + " runs on " + format_number(w.mesh_nodes) + " nodes), past this server's budget of " +
+           format_number(limits.max_node_updates));
+  if (w.time_steps > limits.max_time_steps)
+    refuse("this job would take up to " + format_number(w.time_steps) + " time steps (" + format_number(w.runs) +
+           " runs), past this server's budget of " + format_number(limits.max_time_steps));
 }
 
 JobService::JobService(store::JobStore& store, Executor& executor, JobEvents& events, std::filesystem::path data_dir,

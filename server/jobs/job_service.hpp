@@ -16,15 +16,18 @@ namespace flutterlab::jobs {
 struct ServiceLimits {
   std::size_t max_queued = 500;        // queued jobs; past this a submission is refused (503)
   long long max_mesh_nodes = 70'000;   // ni x nj of the effective mesh (fine is 16,384)
+  // A job's work (analysis::estimate_work, an upper bound): node updates of the Euler runs (one
+  // node through one Runge-Kutta stage, about 2e-8 to 1e-7 s each: 1e12 is some hours to a day
+  // on one core) and time steps of all runs (a Theodorsen step takes about a microsecond).
+  double max_node_updates = 1e12;
+  double max_time_steps = 1e9;
   double max_tbar_end = 400.0;         // simulated time of a queued job
   double max_sync_tbar_end = 60.0;     // simulated time of a synchronous run
   double sync_wall_seconds = 10.0;     // a synchronous run taking longer is stopped
 };
 
-/// The mesh the case will use: its ni x nj, the preset's where ni or nj is 0.
-long long effective_mesh_nodes(const simulation::MeshSpec& m);
-
-/// Throws InvalidInput naming the field when the case asks for more than the limits allow.
+/// Throws InvalidInput naming the field when the case asks for more than the limits allow: the
+/// mesh, the simulated time, and the whole job's work (naming the fields it grows with).
 void check_limits(const simulation::Case& c, const ServiceLimits& limits);
 
 struct Submission {

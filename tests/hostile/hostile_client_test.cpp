@@ -265,6 +265,11 @@ TEST_F(HostileClient, CasesThatOnlyFailedInTheWorkerAre422AtAdmission) {
   }
   probes.push_back({"unknown field", request("POST", "/v1/jobs", R"({"kind": "steady", "flow": {"mahc": 0.8}})"), 422,
                     "flow.mahc"});
+  // Past the work budget: 400 Euler map points x 5 seeds on the paper mesh (about 2e12 node updates).
+  probes.push_back({"work budget", request("POST", "/v1/jobs", R"({"preset": "fig4", "overrides": {"kind": "suppression_map",
+                      "map.aero_model": "euler", "map.beta_max_deg": [1,1.5,2,2.5,3,3.5,4,4.5,5,5.5,6,6.5,7,7.5,8,8.5,9,9.5,10,10.5],
+                      "map.sample_period_tau": [1,1.1,1.2,1.3,1.4,1.5,1.6,1.7,1.8,1.9,2,2.1,2.2,2.3,2.4,2.5,2.6,2.7,2.8,2.9],
+                      "map.seeds": 5}})"), 422});
   probes.push_back({"altitudes 10^5", request("POST", "/v1/scaling/atmosphere", [] {
                       std::string a = R"({"altitude_m": [)";
                       for (int i = 0; i < 100000; ++i) a += (i ? "," : "") + std::to_string(i % 20000);
@@ -272,6 +277,13 @@ TEST_F(HostileClient, CasesThatOnlyFailedInTheWorkerAre422AtAdmission) {
                     }()),
                     422, "altitude_m"});
   run(probes);
+  const auto budget_probe = std::find_if(probes.begin(), probes.end(), [](const Probe& p) { return p.name == "work budget"; });
+  const Answer budget = raw(server_->port(), budget_probe->bytes);
+  EXPECT_NE(budget.problem.value("message", "").find("node updates"), std::string::npos) << budget.body.substr(0, 400);
+  EXPECT_EQ(budget.problem.value("field", "").rfind("", 0), 0u);
+  bool names_seeds = false;
+  for (const json& e : budget.problem["errors"]) names_seeds |= e["field"] == "map.seeds";
+  EXPECT_TRUE(names_seeds) << budget.body.substr(0, 600);
 }
 
 TEST_F(HostileClient, CrossSiteAndRebindingRequestsAreRefused) {
@@ -446,14 +458,15 @@ TEST_F(HostileClient, ARunThatBlowsUpFailsOrStopsWithFiniteNumbersNeverSucceedsW
   ASSERT_TRUE(r);
   if (r->status == 200) {
     const json doc = json::parse(r->body);
-    for (const auto& [name, v] : doc["summary"].items()) EXPECT_FALSE(v.is_null()) << name << " is null";
-    const json& alpha = doc["history"]["alpha_deg"];
+    // Every number of the histories is a number; the loop stopped at its stop angle, saying so.
+    for (const auto& [name, column] : doc["history"].items())
+      for (const json& x : column) ASSERT_TRUE(x.is_number()) << name << " has " << x.dump();
     double peak = 0;
-    for (const json& x : alpha) {
-      ASSERT_TRUE(x.is_number());
-      peak = std::max(peak, std::abs(x.get<double>()));
-    }
+    for (const json& x : doc["history"]["alpha_deg"]) peak = std::max(peak, std::abs(x.get<double>()));
     EXPECT_LT(peak, 30.0) << "a closed loop stops at its stop angle";
+    EXPECT_EQ(doc["summary"]["suppressed"], false);
+    const bool stopped = doc["summary"].value("stopped_by_amplitude", false) || doc["summary"].value("stopped_by_divergence", false);
+    EXPECT_TRUE(stopped) << doc["summary"].dump();
   } else {
     EXPECT_EQ(r->status, 422) << r->body;
   }
