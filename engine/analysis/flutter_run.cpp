@@ -45,7 +45,19 @@ simulation::RunResult run_flutter_by_responses(const simulation::Case& c, const 
   o.relative_tolerance = 2e-3;
   o.max_evaluations = 12;
   simulation::SteadyStartCache start;  // the trials differ only in Ubar: one steady start
-  const BracketResult b = bracket_flutter_speed([&](double u) { return response_estimate(c, u, control, &start); }, o);
+  // Progress: trial n of at most max_evaluations (a bracket that closes early jumps to the end),
+  // then the static divergence's two steady solutions in the last few per cent.
+  int trial = 0;
+  const double share = 0.95 / o.max_evaluations;
+  const BracketResult b = bracket_flutter_speed(
+      [&](double u) {
+        const RunControl part = control.part(trial * share, (trial + 1) * share,
+                                             "flutter trial " + std::to_string(trial + 1) + " of at most " +
+                                                 std::to_string(o.max_evaluations));
+        ++trial;
+        return response_estimate(c, u, part, &start);
+      },
+      o);
   simulation::RunResult r;
   r.kind = c.kind;
   r.set("flutter_found", b.found);
@@ -60,7 +72,7 @@ simulation::RunResult run_flutter_by_responses(const simulation::Case& c, const 
   t.columns = {"ubar", "growth_rate_per_tbar", "frequency_ratio"};
   for (const BracketTrial& x : b.trials) t.rows.push_back({x.ubar, x.growth_rate_per_tbar, x.frequency_ratio});
   r.tables.push_back(t);
-  add_static_divergence(c, euler_static_divergence(c, control), r);
+  add_static_divergence(c, euler_static_divergence(c, control.part(0.95, 1.0, "static divergence")), r);
   return r;
 }
 }  // namespace

@@ -1,6 +1,7 @@
 #include "engine/analysis/flutter_sweep_run.hpp"
 
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "engine/analysis/flutter_boundary.hpp"
@@ -15,10 +16,12 @@ simulation::RunResult run_flutter_sweep(const simulation::Case& c, const RunCont
   std::vector<simulation::RunResult> results;
   for (std::size_t i = 0; i < points.size(); ++i) {
     control.check_cancelled();
-    control.report({static_cast<double>(i) / static_cast<double>(points.size()),
-                    "point " + std::to_string(i + 1) + "/" + std::to_string(points.size()),
-                    std::numeric_limits<double>::quiet_NaN(), static_cast<long>(i)});
-    results.push_back(run_flutter(points[i], RunControl{nullptr, control.cancel}));
+    const double n = static_cast<double>(points.size());
+    std::ostringstream stage;
+    stage << "Mach " << points[i].flow.mach << " (point " << i + 1 << " of " << points.size() << ")";
+    const RunControl part = control.part(static_cast<double>(i) / n, static_cast<double>(i + 1) / n, stage.str());
+    part.report({0.0, ""});
+    results.push_back(run_flutter(points[i], part));
   }
   simulation::RunResult r = gather_sweep(c, results);
   if (c.flow.aero_model == simulation::AeroModel::theodorsen)

@@ -115,11 +115,12 @@ simulation::RunResult run_suppression_map(const simulation::Case& c, const RunCo
   for (std::size_t i = 0; i < runs.size(); ++i) {
     control.check_cancelled();
     std::ostringstream stage;
-    stage << "run " << i + 1 << "/" << runs.size();
-    control.report({static_cast<double>(i) / static_cast<double>(runs.size()), stage.str()});
-    RunControl inner;
-    inner.cancel = control.cancel;  // cancellation reaches the runs; progress is the map's
-    simulation::RunResult r = simulation::run_closed_loop(runs[i], inner, {&start, false});
+    stage << "run " << i + 1 << " of " << runs.size() << " (beta_max " << runs[i].actuator.beta_max_deg << " deg, seed "
+          << runs[i].controller.seed << ")";
+    const double n = static_cast<double>(runs.size());
+    const RunControl part = control.part(static_cast<double>(i) / n, static_cast<double>(i + 1) / n, stage.str());
+    part.report({0.0, ""});
+    simulation::RunResult r = simulation::run_closed_loop(runs[i], part, {&start, false});
     add_closed_loop_summary(runs[i], r);
     results.push_back(std::move(r));
   }

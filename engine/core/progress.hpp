@@ -31,6 +31,24 @@ struct RunControl {
   void report(const Progress& p) const {
     if (on_progress) on_progress(p);
   }
+
+  /// The control of one part of the run: the part's fractions 0..1 become lo..hi of the whole, and
+  /// its stage is named after `stage` ("flutter trial 3 of 12: steady start"), or is `stage` alone
+  /// when `own_stages` is false. Cancellation is the run's. Parts laid end to end give a fraction
+  /// that only grows.
+  RunControl part(double lo, double hi, std::string stage, bool own_stages = true) const {
+    RunControl c;
+    c.cancel = cancel;
+    if (on_progress)
+      c.on_progress = [parent = on_progress, lo, hi, name = std::move(stage), own_stages](const Progress& p) {
+        Progress q = p;
+        const double f = p.fraction < 0.0 ? 0.0 : p.fraction > 1.0 ? 1.0 : p.fraction;
+        q.fraction = lo + f * (hi - lo);
+        q.stage = name.empty() ? p.stage : p.stage.empty() || !own_stages ? name : name + ": " + p.stage;
+        parent(q);
+      };
+    return c;
+  }
 };
 
 }  // namespace flutterlab

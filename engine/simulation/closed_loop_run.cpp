@@ -188,12 +188,15 @@ RunResult run_closed_loop(const Case& c, const RunControl& control, const Closed
     run.schedule_plunge_velocity_step(tbar_perturbation, c.timeline.perturbation_xi_rate);
   run.initialize(start);
   const double tbar_learning_end = tau_engaged / (2.0 * pi);
+  const char* reported = "";
   while (!run.is_finished()) {
     control.check_cancelled();
     run.step();
-    if (run.n_steps() % 200 == 0) {
-      const char* stage = run.tau() < tau_engaged ? "learning" : run.tbar() < tbar_perturbation ? "engaged" : "perturbed";
+    // Every 20 steps and at each change of stage (a caller throttles what it shows).
+    const char* stage = run.tau() < tau_engaged ? "learning" : run.tbar() < tbar_perturbation ? "control" : "perturbation";
+    if (run.n_steps() % 20 == 0 || stage != reported) {
       control.report({std::min(1.0, run.tbar() / c.timeline.tbar_end), stage, run.tbar(), run.n_steps()});
+      reported = stage;
     }
   }
 

@@ -123,7 +123,8 @@ class EulerAeroModel final : public AerodynamicModel {
   void solve_start(const mesh::SectionPose& pose) {
     solver_.set_uniform_flow();
     solver_.set_pose(pose);
-    solver_.solve_steady(steady_, control_);
+    // The steady start is named as such and held at the run's beginning (its fraction is the run's 0).
+    solver_.solve_steady(steady_, control_.part(0.0, 0.0, "steady start", false));
     remember_start(pose);
   }
   void remember_start(const mesh::SectionPose& pose) {

@@ -1,5 +1,6 @@
 #include "server/jobs/local_pool_executor.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -138,11 +139,13 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
       RunControl control;
       control.cancel = &running->stop;
       auto last_write = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+      double shown = 0.0;  // the fraction a person saw: it only grows
       control.on_progress = [&](const Progress& p) {
         const auto now = std::chrono::steady_clock::now();
         if (p.fraction < 1.0 && now - last_write < std::chrono::milliseconds(100)) return;
         last_write = now;
-        store::ProgressUpdate u{p.fraction, p.stage, std::nullopt, std::nullopt};
+        shown = std::max(shown, std::isfinite(p.fraction) ? std::clamp(p.fraction, 0.0, 1.0) : 0.0);
+        store::ProgressUpdate u{shown, p.stage, std::nullopt, std::nullopt};
         if (std::isfinite(p.tbar)) u.tbar = p.tbar;
         if (p.iteration >= 0) u.iteration = p.iteration;
         bool cancel = false;

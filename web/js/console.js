@@ -147,6 +147,7 @@ function showJob(j) {
   const bits = [];
   if (v.progress !== null) bits.push(`${(100 * v.progress).toFixed(0)} %`);
   if (!FINAL_STATES.has(v.state)) {
+    if (v.stage) bits.push(v.stage);
     if (v.tbar !== null) bits.push(`tbar ${fmt(v.tbar, 4)}`);
     else if (v.iteration !== null) bits.push(`iteration ${v.iteration}`);
   }

@@ -10,7 +10,9 @@ export function jobView(j) {
   let progress = num(p);
   let tbar = num(job.tbar);
   let iteration = num(job.iteration);
+  let stage = '';
   if (p && typeof p === 'object') {
+    stage = typeof p.stage === 'string' ? p.stage : '';
     progress = num(p.fraction) ?? num(p.value) ?? num(p.progress);
     tbar = tbar ?? num(p.tbar);
     iteration = iteration ?? num(p.iteration);
@@ -23,6 +25,7 @@ export function jobView(j) {
     progress,
     tbar,
     iteration,
+    stage,
     kind: job.kind || doc.kind || '',
     aero: doc.flow?.aero_model || '',
     preset: job.preset || '',
