@@ -1,5 +1,6 @@
 #include "server/http/guarded_server.hpp"
 
+#include <malloc.h>
 #include <netdb.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -91,6 +92,7 @@ class GuardedStream final : public httplib::Stream {
     ssize_t n;
     do n = ::send(c_.fd, ptr, size, MSG_NOSIGNAL);
     while (n < 0 && errno == EINTR);
+    if (n > 0) c_.bytes_written += static_cast<std::size_t>(n);
     return n;
   }
 
@@ -130,6 +132,7 @@ class GuardedStream final : public httplib::Stream {
       return false;
     }
     c_.phase_bytes += static_cast<std::size_t>(n);
+    c_.bytes_read += static_cast<std::size_t>(n);
     begin_ = 0;
     end_ = static_cast<std::size_t>(n);
     return true;
@@ -260,6 +263,9 @@ bool GuardedServer::process_and_close_socket(socket_t sock) {
   remove(c);
   ::shutdown(sock, SHUT_RDWR);
   ::close(sock);
+  // Large requests and answers leave their pages in this thread's malloc arena; give them back to
+  // the system, so a burst of big documents does not keep the process large.
+  if (c.bytes_written + c.bytes_read > (256u << 10)) ::malloc_trim(0);
   return ok;
 }
 

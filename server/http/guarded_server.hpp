@@ -39,6 +39,8 @@ struct Connection {
   std::chrono::steady_clock::time_point deadline;  // for reads in this phase
   std::chrono::steady_clock::time_point answer_deadline = std::chrono::steady_clock::time_point::max();
   std::size_t phase_bytes = 0;                     // bytes read in this phase
+  std::size_t bytes_written = 0;                   // answers sent on this connection
+  std::size_t bytes_read = 0;                      // requests read on this connection
   bool header_budget_exceeded = false;
   bool body_budget_exceeded = false;
   bool timed_out = false;

@@ -429,8 +429,19 @@ TEST_F(HostileClient, TheEventStreamCapHoldsAndHealthAnswersWhileItIsReached) {
   EXPECT_EQ(h["connections"]["event_streams"], 0);
 }
 
+namespace {
+long rss_kb(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.substr(6).c_str());
+  return 0;
+}
+}  // namespace
+
 TEST_F(HostileClient, LargeAnswersStayBoundedAndTheMemoryWithThem) {
-  // The largest answers a request may ask for: 1,000 altitudes, 20,000-sample histories.
+  const long before_kb = rss_kb(server_->pid());
+  // The largest answers a request may ask for: 1,000 altitudes; past that, 422 before any work.
   std::string alts = R"({"altitude_m": [)";
   for (int i = 0; i < 1000; ++i) alts += (i ? "," : "") + std::to_string(i * 20);
   alts += "]}";
@@ -439,13 +450,13 @@ TEST_F(HostileClient, LargeAnswersStayBoundedAndTheMemoryWithThem) {
     EXPECT_EQ(a.status, 200) << a.body.substr(0, 200);
     EXPECT_LT(a.body.size(), 2u << 20);
   }
-  std::ifstream status("/proc/" + std::to_string(server_->pid()) + "/status");
-  std::string line;
-  long rss_kb = 0;
-  while (std::getline(status, line))
-    if (line.rfind("VmRSS:", 0) == 0) rss_kb = std::atol(line.substr(6).c_str());
-  std::cout << "RSS after the large-answer probes: " << rss_kb / 1024 << " MB\n";
-  EXPECT_LT(rss_kb, 200 * 1024);
+  std::string too_many = R"({"altitude_m": [)";
+  for (int i = 0; i < 100000; ++i) too_many += (i ? "," : "") + std::to_string(i % 20000);
+  too_many += "]}";
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(raw(server_->port(), request("POST", "/v1/scaling/atmosphere", too_many)).status, 422);
+  const long after_kb = rss_kb(server_->pid());
+  std::cout << "RSS before the large-answer probes " << before_kb / 1024 << " MB, after " << after_kb / 1024 << " MB\n";
+  EXPECT_LT(after_kb, 64 * 1024);  // measured 18 MB (10 MB at start); 550 MB before the bounds and the trim
 }
 
 TEST_F(HostileClient, ARunThatBlowsUpFailsOrStopsWithFiniteNumbersNeverSucceedsWithNulls) {
