@@ -88,3 +88,6 @@ add_test(NAME cli.writes_vtk
          COMMAND ${CMAKE_COMMAND} -DFLUTTERLAB=$<TARGET_FILE:flutterlab> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/writes_vtk.cmake)
 set_tests_properties(cli.writes_vtk PROPERTIES LABELS unit)
+
+# The fuzz targets (tests/fuzz/README.md): replay drivers here, libFuzzer programs with -DFLUTTERLAB_FUZZ=ON.
+add_subdirectory(fuzz)
