@@ -61,8 +61,7 @@ foreach(t ${fuzz_targets})
     add_test(NAME fuzz.${t}.regressions
              COMMAND ${fuzz_dir}/run-fuzzer regress $<TARGET_FILE:fuzz_${t}> ${t} 0 ${fuzz_work} ${fuzz_dir})
     set_tests_properties(fuzz.${t}.run PROPERTIES TIMEOUT 300)
-    set_tests_properties(fuzz.${t}.run fuzz.${t}.regressions PROPERTIES
-                         LABELS fuzz FIXTURES_REQUIRED fuzz_seeds RUN_SERIAL TRUE)
+    set_tests_properties(fuzz.${t}.run fuzz.${t}.regressions PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzz_seeds)
   else()
     add_executable(fuzz_${t}_replay fuzz_${t}.cpp replay_main.cpp)
     target_link_libraries(fuzz_${t}_replay PRIVATE flutterlab_server_lib flutterlab_warnings)

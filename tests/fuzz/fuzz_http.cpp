@@ -13,8 +13,16 @@
 //     than 2 s, a GET /v1/health must answer 200 within 10 s;
 //   - an answer that is not HTTP/1.1;
 //   - a 500: an exception other than InvalidInput or a JSON error reached the exception handler
-//     (which logs it to stderr). FLUTTERLAB_FUZZ_HTTP_ALLOW_500=1 turns this one off.
-// FLUTTERLAB_FUZZ_HTTP_VERBOSE=1 prints one line per input: requests framed, answers' statuses.
+//     (which logs it to stderr);
+//   - with FLUTTERLAB_FUZZ_HTTP_STRICT=1: an answer naming a json type_error or invalid_iterator,
+//     i.e. our own code misused nlohmann::json (dump() on text that is not UTF-8) and the exception
+//     handler covered it up as a 400. Off by default while send_problem() dumps strictly: any JSON
+//     body with a byte that is not UTF-8 shows it within seconds, which would drown the rest.
+//   FLUTTERLAB_FUZZ_HTTP_LENIENT=1 keeps only the first two (the process dying, no health).
+// FLUTTERLAB_FUZZ_HTTP_VERBOSE=1 prints one line per input: requests framed, answers' statuses
+// (=2 also the bytes). FLUTTERLAB_FUZZ_HTTP_SKIP_NON_ASCII_TARGET=1 leaves out inputs whose request
+// line has a byte or %-escape past 0x7f: a known finding (404 for a path that is not UTF-8) is then
+// out of the way, to look for others until it is fixed.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
@@ -60,8 +68,17 @@ struct Server {
 };
 Server* g_server = nullptr;
 
+struct Stats {
+  unsigned long inputs = 0, skipped = 0, half_closed = 0, answered = 0, timed_out = 0, health_checks = 0;
+};
+Stats g_stats;
+
 void stop_server() {
   if (g_server == nullptr) return;
+  std::fprintf(stderr,
+               "fuzz_http: %lu inputs: %lu skipped, %lu half-closed, %lu answered, %lu timed out; %lu health checks\n",
+               g_stats.inputs, g_stats.skipped, g_stats.half_closed, g_stats.answered, g_stats.timed_out,
+               g_stats.health_checks);
   g_server->app->stop();
   if (g_server->thread.joinable()) g_server->thread.join();
   g_server->app.reset();
@@ -322,6 +339,7 @@ Exchange exchange(int port, const std::string& bytes, std::chrono::milliseconds 
 }
 
 void check_health(int port, const char* after) {
+  ++g_stats.health_checks;
   const Exchange ex = exchange(port, "GET /v1/health HTTP/1.1\r\nHost: fuzz\r\nConnection: close\r\n\r\n",
                                std::chrono::seconds(10));
   if (ex.statuses.empty() || ex.statuses.front() != 200)
@@ -350,6 +368,17 @@ void remove_stale_data_dirs() {
     const long pid = std::strtol(name.c_str() + data_dir_prefix.size(), nullptr, 10);
     if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) std::filesystem::remove_all(e.path(), ec);
   }
+}
+
+bool non_ascii_request_line(std::string_view b) {
+  const std::string_view line = b.substr(0, b.find('\n'));
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (static_cast<unsigned char>(line[i]) >= 0x80) return true;
+    if (line[i] == '%' && i + 1 < line.size() && std::strchr("89abcdefABCDEF", line[i + 1]) != nullptr &&
+        line[i + 1] != '\0')
+      return true;
+  }
+  return false;
 }
 
 std::string escaped(std::string_view b) {
@@ -409,33 +438,48 @@ Server& server() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const bool allow_500 = [] {
-    const char* v = std::getenv("FLUTTERLAB_FUZZ_HTTP_ALLOW_500");
+  static const bool lenient = [] {
+    const char* v = std::getenv("FLUTTERLAB_FUZZ_HTTP_LENIENT");
     return v != nullptr && *v != '\0' && *v != '0';
   }();
-  static unsigned long inputs = 0;
   Server& s = server();
   const std::string bytes = flutterlab::fuzz::http_request_bytes(data, size);
   if (bytes.empty()) return 0;
+  static const bool skip_non_ascii = std::getenv("FLUTTERLAB_FUZZ_HTTP_SKIP_NON_ASCII_TARGET") != nullptr;
+  ++g_stats.inputs;
+  if (skip_non_ascii && non_ascii_request_line(bytes)) {
+    ++g_stats.skipped;
+    return -1;  // libFuzzer keeps it out of the corpus
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const Exchange ex = exchange(s.port, bytes, std::chrono::seconds(2));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  g_stats.half_closed += ex.half_closed;
+  g_stats.answered += !ex.statuses.empty();
+  g_stats.timed_out += ex.timed_out;
   if (!ex.connected) check_health(s.port, "a refused connection");
   static const bool verbose = std::getenv("FLUTTERLAB_FUZZ_HTTP_VERBOSE") != nullptr;
   if (verbose) {
     std::string st;
-    for (const int status : ex.statuses) st += " " + std::to_string(status);
+    for (const int status : ex.statuses) (st += ' ') += std::to_string(status);
     std::fprintf(stderr, "fuzz_http: %zu bytes, whole request %zu%s%s, answers:%s (%zu bytes), %.1f ms\n",
                  bytes.size(), std::size_t{frame_request(bytes).whole}, ex.half_closed ? ", half-closed" : "",
                  ex.timed_out ? ", TIMED OUT" : "", st.c_str(), ex.answer.size(), ms);
     if (std::getenv("FLUTTERLAB_FUZZ_HTTP_VERBOSE")[0] == '2')
       std::fprintf(stderr, "  sent: %s\n  answer: %s\n", escaped(bytes).c_str(), escaped(ex.answer).c_str());
   }
-  if (ex.not_http) finding("an answer that is not HTTP/1.1: '" + ex.answer.substr(0, 200) + "'");
-  for (const int status : ex.statuses)
-    if (status == 500 && !allow_500)
-      finding("500 internal error (an unexpected exception reached the exception handler; the server's "
-              "stderr line above names it): '" + ex.answer.substr(0, 400) + "'");
-  if (++inputs % 64 == 0 || ex.timed_out) check_health(s.port, ex.timed_out ? "an input that timed out" : "64 inputs");
+  if (!lenient) {
+    if (ex.not_http) finding("an answer that is not HTTP/1.1: '" + escaped(ex.answer.substr(0, 200)) + "'");
+    for (const int status : ex.statuses)
+      if (status == 500)
+        finding("500 internal error (an unexpected exception reached the exception handler; the server's "
+                "stderr line above names it): '" + escaped(ex.answer.substr(0, 400)) + "'");
+    static const bool strict = std::getenv("FLUTTERLAB_FUZZ_HTTP_STRICT") != nullptr;
+    for (const char* misuse : {"json.exception.type_error", "json.exception.invalid_iterator"})
+      if (strict && ex.answer.find(misuse) != std::string::npos)
+        finding(std::string("the answer names ") + misuse + " (our code misused nlohmann::json on this input): '" +
+                escaped(ex.answer.substr(0, 500)) + "'");
+  }
+  if (g_stats.inputs % 64 == 0 || ex.timed_out) check_health(s.port, ex.timed_out ? "an input that timed out" : "64 inputs");
   return 0;
 }

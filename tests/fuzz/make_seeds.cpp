@@ -97,6 +97,13 @@ void write_dict(const std::string& target, const std::set<std::string>& words) {
   write_file(g_out / "dict" / (target + ".dict"), text);
 }
 
+std::string quoted(const std::string& s) {
+  std::string out = "\"";  // not "\"" + s: g++ 12 warns falsely (-Wrestrict) on that
+  out += s;
+  out += '"';
+  return out;
+}
+
 void collect_keys(const json& v, std::set<std::string>& words) {
   if (v.is_object()) {
     for (const auto& [k, x] : v.items()) {
@@ -137,7 +144,7 @@ int main(int argc, char** argv) {
     case_words.insert("\"" + f.path + "\"");
     for (std::size_t start = 0;;) {
       const std::size_t dot = f.path.find('.', start);
-      case_words.insert("\"" + f.path.substr(start, dot - start) + "\"");
+      case_words.insert(quoted(f.path.substr(start, dot - start)));
       if (dot == std::string::npos) break;
       start = dot + 1;
     }
