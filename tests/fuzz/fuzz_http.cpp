@@ -1,9 +1,10 @@
 // Fuzz target: the HTTP request path with its error handlers. One real server (http::App, the fake
 // engine of tests/server/fake_engine.hpp) runs in this process on an ephemeral loopback port with a
 // temporary data folder. Each input becomes the bytes of one fresh TCP connection (http_modes.hpp:
-// the first byte may put a request line, or a whole JSON request around the rest). The answers are
-// read until each whole request has one, or the server closes, or 2 s pass; a connection whose last
-// request is unfinished is half-closed after sending (see "framing" below for why not always).
+// the first byte may put a request line, or a whole JSON request around the rest). The answer is
+// read until it is complete, or the server closes, or 2 s pass; a connection whose first request is
+// unfinished is half-closed after sending, and one whose whole request has no answer after 250 ms
+// too (see "framing" below for why not always at once).
 //
 // Findings:
 //   - the process dies: an abort, std::terminate (an exception escaping a handler or an error
@@ -69,16 +70,18 @@ struct Server {
 Server* g_server = nullptr;
 
 struct Stats {
-  unsigned long inputs = 0, skipped = 0, half_closed = 0, answered = 0, timed_out = 0, health_checks = 0;
+  unsigned long inputs = 0, skipped = 0, half_closed = 0, half_closed_late = 0, answered = 0, timed_out = 0,
+                health_checks = 0;
 };
 Stats g_stats;
 
 void stop_server() {
   if (g_server == nullptr) return;
   std::fprintf(stderr,
-               "fuzz_http: %lu inputs: %lu skipped, %lu half-closed, %lu answered, %lu timed out; %lu health checks\n",
-               g_stats.inputs, g_stats.skipped, g_stats.half_closed, g_stats.answered, g_stats.timed_out,
-               g_stats.health_checks);
+               "fuzz_http: %lu inputs: %lu skipped, %lu half-closed (%lu of them after 250 ms unanswered), %lu "
+               "answered, %lu timed out; %lu health checks\n",
+               g_stats.inputs, g_stats.skipped, g_stats.half_closed, g_stats.half_closed_late, g_stats.answered,
+               g_stats.timed_out, g_stats.health_checks);
   g_server->app->stop();
   if (g_server->thread.joinable()) g_server->thread.join();
   g_server->app.reset();
@@ -124,7 +127,8 @@ std::optional<std::string> header_value(std::string_view head, std::string_view 
     if (nl == std::string_view::npos) nl = head.size();
     std::string_view line = head.substr(pos, nl - pos);
     pos = nl + 1;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.empty() || line.back() != '\r') continue;  // httplib skips a header line not ending in CRLF
+    line.remove_suffix(1);
     const std::size_t colon = line.find(':');
     if (colon == std::string_view::npos || lower(line.substr(0, colon)) != name) continue;
     std::string_view v = line.substr(colon + 1);
@@ -264,15 +268,17 @@ struct Exchange {
   bool connected = false;
   bool timed_out = false;
   bool half_closed = false;
+  bool half_closed_late = false;  // after 250 ms without an answer to a whole request
   std::string answer;
   std::vector<int> statuses;  // of the whole answer read (none or one)
   bool not_http = false;
 };
 
-/// One connection: connect, send `bytes`, read the answers as framed above, close with a reset.
-Exchange exchange(int port, const std::string& bytes, std::chrono::milliseconds timeout) {
+/// One connection: connect, send `bytes`, read the answer as framed above, close with a reset.
+Exchange exchange(int port, const std::string& bytes, std::chrono::milliseconds timeout, bool early_half_close = true) {
   Exchange ex;
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + timeout;
   int fd = -1;
   for (int attempt = 0; attempt < 50 && fd < 0; ++attempt) {
     fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
@@ -325,6 +331,15 @@ Exchange exchange(int port, const std::string& bytes, std::chrono::milliseconds 
       if (p != Parsed::incomplete && !ex.half_closed) break;
     }
     if (eof) break;
+    // A whole request with no answer after 250 ms: most likely the framing guessed wrong and the
+    // server waits for more bytes. Half-close so it stops waiting; 2 s without the end still
+    // counts as a time-out.
+    const auto first_byte_deadline = std::min(deadline, start + std::chrono::milliseconds(250));
+    if (early_half_close && !ex.half_closed && ex.answer.empty() && !wait_fd(fd, POLLIN, first_byte_deadline)) {
+      ::shutdown(fd, SHUT_WR);
+      ex.half_closed = ex.half_closed_late = true;
+      continue;
+    }
     if (!wait_fd(fd, POLLIN, deadline)) {
       ex.timed_out = true;
       break;
@@ -341,7 +356,7 @@ Exchange exchange(int port, const std::string& bytes, std::chrono::milliseconds 
 void check_health(int port, const char* after) {
   ++g_stats.health_checks;
   const Exchange ex = exchange(port, "GET /v1/health HTTP/1.1\r\nHost: fuzz\r\nConnection: close\r\n\r\n",
-                               std::chrono::seconds(10));
+                               std::chrono::seconds(10), /*early_half_close=*/false);
   if (ex.statuses.empty() || ex.statuses.front() != 200)
     finding(std::string("the server no longer answers GET /v1/health with 200 (") +
             (!ex.connected ? "no connection" : ex.timed_out ? "timed out" : "got '" + ex.answer.substr(0, 80) + "'") +
@@ -455,6 +470,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Exchange ex = exchange(s.port, bytes, std::chrono::seconds(2));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   g_stats.half_closed += ex.half_closed;
+  g_stats.half_closed_late += ex.half_closed_late;
   g_stats.answered += !ex.statuses.empty();
   g_stats.timed_out += ex.timed_out;
   if (!ex.connected) check_health(s.port, "a refused connection");
@@ -463,7 +479,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::string st;
     for (const int status : ex.statuses) (st += ' ') += std::to_string(status);
     std::fprintf(stderr, "fuzz_http: %zu bytes, whole request %zu%s%s, answers:%s (%zu bytes), %.1f ms\n",
-                 bytes.size(), std::size_t{frame_request(bytes).whole}, ex.half_closed ? ", half-closed" : "",
+                 bytes.size(), std::size_t{frame_request(bytes).whole},
+                 ex.half_closed_late ? ", half-closed after 250 ms" : ex.half_closed ? ", half-closed" : "",
                  ex.timed_out ? ", TIMED OUT" : "", st.c_str(), ex.answer.size(), ms);
     if (std::getenv("FLUTTERLAB_FUZZ_HTTP_VERBOSE")[0] == '2')
       std::fprintf(stderr, "  sent: %s\n  answer: %s\n", escaped(bytes).c_str(), escaped(ex.answer).c_str());
