@@ -59,8 +59,9 @@ void check_result_numbers(simulation::RunResult& r) {
                             std::to_string((*column)[first_bad]) + ")");
     }
   std::vector<std::string> failed;
-  for (const auto& [name, value] : r.summary) {
-    const double* x = std::get_if<double>(&value);
+  for (const auto& entry : r.summary) {
+    const std::string& name = entry.first;  // a plain reference: lambdas may capture it (clang 14)
+    const double* x = std::get_if<double>(&entry.second);
     if (x == nullptr || std::isfinite(*x)) continue;
     if (std::isinf(*x))
       throw DivergenceError("the summary " + name + " is infinite (" + std::to_string(*x) + ")");

@@ -15,7 +15,7 @@
 //   - an answer that is not HTTP/1.1;
 //   - a 500: an exception other than InvalidInput or a JSON error reached the exception handler
 //     (which logs it to stderr);
-//   - with FLUTTERLAB_FUZZ_HTTP_STRICT=1: an answer naming a json type_error or invalid_iterator,
+//   - unless FLUTTERLAB_FUZZ_HTTP_STRICT=0: an answer naming a json type_error or invalid_iterator,
 //     i.e. our own code misused nlohmann::json (dump() on text that is not UTF-8) and the exception
 //     handler covered it up as a 400. Off by default while send_problem() dumps strictly: any JSON
 //     body with a byte that is not UTF-8 shows it within seconds, which would drown the rest.
@@ -355,7 +355,7 @@ Exchange exchange(int port, const std::string& bytes, std::chrono::milliseconds 
 
 void check_health(int port, const char* after) {
   ++g_stats.health_checks;
-  const Exchange ex = exchange(port, "GET /v1/health HTTP/1.1\r\nHost: fuzz\r\nConnection: close\r\n\r\n",
+  const Exchange ex = exchange(port, "GET /v1/health HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n",
                                std::chrono::seconds(10), /*early_half_close=*/false);
   if (ex.statuses.empty() || ex.statuses.front() != 200)
     finding(std::string("the server no longer answers GET /v1/health with 200 (") +
@@ -491,9 +491,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (status == 500)
         finding("500 internal error (an unexpected exception reached the exception handler; the server's "
                 "stderr line above names it): '" + escaped(ex.answer.substr(0, 400)) + "'");
-    static const bool strict = std::getenv("FLUTTERLAB_FUZZ_HTTP_STRICT") != nullptr;
+    // On by default now that every answer is written with to_json_text; =0 turns it off.
+    static const bool strict = [] {
+      const char* v = std::getenv("FLUTTERLAB_FUZZ_HTTP_STRICT");
+      return v == nullptr || std::string(v) != "0";
+    }();
     for (const char* misuse : {"json.exception.type_error", "json.exception.invalid_iterator"})
-      if (strict && ex.answer.find(misuse) != std::string::npos)
+      // (A parse error quotes the input: the words count only when the request did not carry them.)
+      if (strict && ex.answer.find(misuse) != std::string::npos && bytes.find(misuse) == std::string::npos)
         finding(std::string("the answer names ") + misuse + " (our code misused nlohmann::json on this input): '" +
                 escaped(ex.answer.substr(0, 500)) + "'");
   }

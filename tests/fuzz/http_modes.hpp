@@ -19,7 +19,7 @@ struct HttpMode {
 };
 
 inline std::string json_request_head(const std::string& method, const std::string& path) {
-  return method + " " + path + " HTTP/1.1\r\nHost: fuzz\r\nContent-Type: application/json\r\nConnection: close\r\n";
+  return method + " " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\nConnection: close\r\n";
 }
 
 inline const std::vector<HttpMode>& http_modes() {

@@ -203,23 +203,23 @@ int main(int argc, char** argv) {
   write_dict("scaling", scaling_words);
 
   // --- http ----------------------------------------------------------------------------------------
-  const std::string end = " HTTP/1.1\r\nHost: fuzz\r\n\r\n";
+  const std::string end = " HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
   for (const std::string path : {"/", "/v1/health", "/v1/presets", "/v1/airfoils", "/v1/case-fields",
                                  "/v1/openapi.yaml", "/v1/scaling", "/v1/jobs", "/v1/jobs/1", "/v1/jobs/1/result",
                                  "/v1/jobs/1/events", "/v1/nothing"})
     http_seed(path, "get", path + end);
   http_seed("query", "get_jobs", "?state=succeeded&limit=5&before=3" + end);
-  http_seed("result_csv", "get_job", "1/result?table=points HTTP/1.1\r\nHost: fuzz\r\nAccept: text/csv\r\n\r\n");
+  http_seed("result_csv", "get_job", "1/result?table=points HTTP/1.1\r\nHost: 127.0.0.1\r\nAccept: text/csv\r\n\r\n");
   http_seed("events", "get_job", "2/events" + end);
   http_seed("cancel", "post_job", "1/cancel" + end);
   http_seed("health", "post", "/v1/health" + end);
   const std::string small_job = json{{"preset", preset_names.empty() ? "x" : preset_names.front()},
                                      {"overrides", {{"timeline.tbar_end", 1}}}}.dump();
   http_seed("idempotent", "post_jobs_headers",
-            "Host: fuzz\r\nContent-Type: application/json; charset=utf-8\r\nIdempotency-Key: key-1\r\n"
+            "Host: 127.0.0.1\r\nContent-Type: application/json; charset=utf-8\r\nIdempotency-Key: key-1\r\n"
             "Content-Length: " + std::to_string(small_job.size()) + "\r\n\r\n" + small_job);
   http_seed("chunked", "post_jobs_headers",
-            "Host: fuzz\r\nContent-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\n");
+            "Host: 127.0.0.1\r\nContent-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\n");
   http_seed("http10", "raw", "GET /v1/health HTTP/1.0\r\n\r\n");
   http_seed("pipelined", "raw", "GET /v1/jobs/1" + end + "GET /v1/health" + end);
   http_seed("options", "raw", "OPTIONS /v1/jobs" + end);
