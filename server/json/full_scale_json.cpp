@@ -143,12 +143,8 @@ json full_scale_answer(const json& result, const json& request) {
   }
   convert = request_with_result(result, convert, false);
   if (!convert.contains("tbar_1")) window_source = "the whole run (the response did not fall to half its peak)";
-  json converted;
-  try {
-    converted = handle_scaling("convert", convert);
-  } catch (const InvalidInput& e) {
-    throw;  // the fields named are the full-scale condition's (full_scale.*) or the window's
-  }
+  // InvalidInput from here names the full-scale condition's fields (full_scale.*) or the window's.
+  const json converted = handle_scaling("convert", convert);
   const json& fs = converted.at("full_scale");
 
   // 2. Peaks, with the time of each, from the full-scale histories.
