@@ -25,8 +25,9 @@ flutterlab_engine_library(flow        DEPS flutterlab_mesh)
 flutterlab_engine_library(structure   DEPS flutterlab_core)
 flutterlab_engine_library(linear_aero DEPS flutterlab_structure)
 flutterlab_engine_library(control     DEPS flutterlab_core)
+flutterlab_engine_library(rom         DEPS flutterlab_flow flutterlab_structure)
 flutterlab_engine_library(simulation  DEPS flutterlab_flow flutterlab_structure flutterlab_linear_aero
-                                           flutterlab_control)
+                                           flutterlab_control flutterlab_rom)
 flutterlab_engine_library(analysis    DEPS flutterlab_simulation)
 
 # Everything the server and the tests need of the engine.

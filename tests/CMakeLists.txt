@@ -33,7 +33,7 @@ function(flutterlab_test_suite name label)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${relabel})
 endfunction()
 
-foreach(folder core geometry mesh flow structure linear_aero control simulation analysis)
+foreach(folder core geometry mesh flow structure linear_aero control rom simulation analysis)
   flutterlab_test_suite(engine_${folder}_tests unit DIRS engine/${folder} LIBS flutterlab_engine)
 endforeach()
 flutterlab_test_suite(scaling_tests unit DIRS scaling LIBS flutterlab_scaling)

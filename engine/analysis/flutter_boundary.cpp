@@ -13,9 +13,6 @@
 
 namespace flutterlab::analysis {
 
-namespace {
-// The V-g and V-f diagrams of a table with columns mode, ubar, damping_g and frequency_ratio: one
-// series per mode, the flutter point (zero damping) and the static divergence speed marked.
 std::vector<simulation::TableView> vg_vf_views(const std::string& method, const std::string& style) {
   using simulation::axis;
   simulation::TableView vg = simulation::plot_view("V-g (" + method + "): damping against Ubar",
@@ -33,7 +30,6 @@ std::vector<simulation::TableView> vg_vf_views(const std::string& method, const 
     v->marks.push_back(simulation::x_line_mark("static divergence (flap held)", "divergence_ubar_flap_held"));
   return {vg, vf};
 }
-}  // namespace
 
 TheodorsenFlutter compute_theodorsen_flutter(const structure::SectionParameters& s, bool with_tables, int n_dof) {
   TheodorsenFlutter out;

@@ -14,6 +14,10 @@
 
 namespace flutterlab::analysis {
 
+/// The V-g and V-f diagrams of a table with columns mode, ubar, damping_g and frequency_ratio: one
+/// series per mode, the flutter point (zero damping) and the static divergence speed marked.
+std::vector<simulation::TableView> vg_vf_views(const std::string& method, const std::string& style);
+
 struct TheodorsenFlutter {
   linear_aero::FlutterPoint exact;  // exact C(k), 3 DOF (plunge, pitch, flap) or 2
   linear_aero::FlutterPoint jones;  // Jones' C(k): what the time-domain model has

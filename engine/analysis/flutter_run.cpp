@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/analysis/flutter_boundary.hpp"
+#include "engine/analysis/rom_flutter.hpp"
 #include "engine/analysis/static_divergence.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/simulation/coupled_run.hpp"
@@ -91,6 +92,7 @@ simulation::RunResult run_flutter_by_responses(const simulation::Case& c, const 
 // Euler: bracketed by coupled responses at trial speeds (speed.ubar and 0.6 of it to start).
 simulation::RunResult run_flutter(const simulation::Case& c, const RunControl& control) {
   if (c.flow.aero_model == simulation::AeroModel::euler) return run_flutter_by_responses(c, control);
+  if (c.flow.aero_model == simulation::AeroModel::euler_rom) return run_flutter_rom(c, control);
   control.check_cancelled();
   const TheodorsenFlutter f = compute_theodorsen_flutter(simulation::section_parameters(c), true,
                                                          c.structure.flap == simulation::FlapCondition::locked ? 2 : 3);

@@ -14,6 +14,7 @@
 #include "engine/analysis/response_damping.hpp"
 #include "engine/analysis/suppression_map_run.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/simulation/aero_rom_run.hpp"
 #include "engine/simulation/case_fields.hpp"
 #include "engine/simulation/closed_loop_run.hpp"
 #include "engine/simulation/forced_run.hpp"
@@ -97,6 +98,7 @@ simulation::RunResult run_case(const simulation::Case& c, const RunControl& cont
     case CaseKind::flutter: r = run_flutter(c, control); break;
     case CaseKind::flutter_sweep: r = run_flutter_sweep(c, control); break;
     case CaseKind::suppression_map: r = run_suppression_map(c, control); break;
+    case CaseKind::aero_rom: r = simulation::run_aero_rom(c, control); break;
   }
   r.kind = c.kind;
   check_result_numbers(r);

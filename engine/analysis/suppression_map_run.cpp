@@ -8,6 +8,7 @@
 
 #include "engine/analysis/closed_loop_summary.hpp"
 #include "engine/core/types.hpp"
+#include "engine/simulation/case_fields.hpp"
 #include "engine/simulation/closed_loop_run.hpp"
 #include "engine/simulation/table_views.hpp"
 
@@ -119,7 +120,7 @@ simulation::RunResult gather_map(const simulation::Case& c, const std::vector<si
   result.tables.push_back(std::move(map));
   result.set("points", static_cast<double>(n_points));
   result.set("points_suppressed", static_cast<double>(n_suppressed));
-  result.set("aero_model", std::string(c.map.aero_model == simulation::AeroModel::theodorsen ? "theodorsen" : "euler"));
+  result.set("aero_model", std::string(simulation::to_string(c.map.aero_model)));
   return result;
 }
 

@@ -14,6 +14,7 @@
 #include "engine/simulation/closed_loop_run.hpp"
 #include "engine/simulation/coupled_run.hpp"
 #include "engine/simulation/euler_aero_model.hpp"
+#include "engine/simulation/case_fields.hpp"
 #include "engine/simulation/euler_setup.hpp"
 
 namespace flutterlab::analysis {
@@ -120,12 +121,12 @@ void add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bound
     step_fields.insert(step_fields.end(), {"controller.sample_period_tau", "sensor.filter_steps_per_sample"});
   const double tbar_end = run.timeline.tbar_end;
   e.runs += 1.0;
-  if (run.flow.aero_model == AeroModel::theodorsen) {
+  if (run.flow.aero_model == AeroModel::theodorsen || run.flow.aero_model == AeroModel::euler_rom) {
     const double preferred = 2.0 * pi / simulation::linear_model_steps_per_tbar;
     const double dtau = closed_loop ? simulation::closed_loop_time_step(run, preferred) : preferred;
     const double n = coupled_steps(tbar_end, dtau, closed_loop);
     e.time_steps += n;
-    add(e, "theodorsen time steps", 0.0, n, 0.0, step_fields);
+    add(e, std::string(simulation::to_string(run.flow.aero_model)) + " time steps", 0.0, n, 0.0, step_fields);
     return;
   }
   const double nodes = static_cast<double>(simulation::effective_mesh_node_count(run.mesh));
@@ -164,10 +165,28 @@ void add_steady_start(const Case& c, WorkEstimate& e) {
       c.numerics.max_iterations, iteration_stages(c), with_mesh({"numerics.max_iterations"}));
 }
 
+/// The identification of an euler_rom model (run_aero_rom): its steady flow and the pulse and check
+/// runs, every step at its cap of inner iterations (an upper bound; a stored model costs nothing).
+void add_rom_identification(const Case& c, WorkEstimate& e) {
+  const double nodes = static_cast<double>(simulation::effective_mesh_node_count(c.mesh));
+  add(e, "model identification: steady flow", nodes, c.numerics.max_iterations, iteration_stages(c),
+      with_mesh({"numerics.max_iterations"}));
+  const double runs = simulation::hinge_x_over_c(c) < 1.0 ? 4.0 : 3.0;
+  const double n = runs * (3.0 + std::round(c.rom.chords * c.rom.steps_per_chord));
+  e.time_steps += n;
+  add(e, "model identification: time steps", nodes, n, iteration_stages(c) * c.rom.inner_max,
+      with_mesh({"rom.chords", "rom.steps_per_chord", "rom.inner_max"}));
+}
+
 /// Kind flutter at one Mach (a point of a sweep too).
 void add_flutter(const Case& c, ExplicitStepBound& bound, WorkEstimate& e) {
   if (c.flow.aero_model == AeroModel::theodorsen) {
     e.runs += 1.0;  // the frequency-domain solution: no time steps
+    return;
+  }
+  if (c.flow.aero_model == AeroModel::euler_rom) {
+    e.runs += 1.0;  // the model, then eigenvalues
+    add_rom_identification(c, e);
     return;
   }
   // The trials (response_estimate): kind response at trial speeds, one steady start among them. The
@@ -230,11 +249,17 @@ WorkEstimate estimate_work(const Case& c) {
       break;
     case CaseKind::response:
       if (c.flow.aero_model == AeroModel::euler) add_steady_start(c, e);
+      if (c.flow.aero_model == AeroModel::euler_rom) add_rom_identification(c, e);
       add_coupled_run(c, false, bound, e);
       break;
     case CaseKind::closed_loop:
       if (c.flow.aero_model == AeroModel::euler) add_steady_start(c, e);
+      if (c.flow.aero_model == AeroModel::euler_rom) add_rom_identification(c, e);
       add_coupled_run(c, true, bound, e);
+      break;
+    case CaseKind::aero_rom:
+      e.runs = 1.0;
+      add_rom_identification(c, e);
       break;
     case CaseKind::flutter:
       add_flutter(c, bound, e);
@@ -245,6 +270,7 @@ WorkEstimate estimate_work(const Case& c) {
     case CaseKind::suppression_map: {
       const std::vector<Case> runs = expand_map(c);
       if (c.map.aero_model == AeroModel::euler && !runs.empty()) add_steady_start(runs.front(), e);  // shared
+      if (c.map.aero_model == AeroModel::euler_rom && !runs.empty()) add_rom_identification(runs.front(), e);
       for (const Case& run : runs) add_coupled_run(run, true, bound, e);
       break;
     }

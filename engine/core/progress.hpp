@@ -1,6 +1,6 @@
 #pragma once
-// How a run talks to whoever started it (DESIGN.md section 1): a progress callback and a
-// cancellation flag. The engine owns no threads; the server passes these in.
+// How a run talks to whoever started it (DESIGN.md section 1): a progress callback, a
+// cancellation flag and the store of identified models. The engine owns no threads; the server passes these in.
 #include <atomic>
 #include <functional>
 #include <limits>
@@ -9,6 +9,10 @@
 #include "engine/core/errors.hpp"
 
 namespace flutterlab {
+
+namespace simulation {
+class ModelStore;  // engine/simulation/model_store.hpp
+}
 
 struct Progress {
   double fraction = 0.0;  // 0..1 of the whole run
@@ -22,6 +26,7 @@ using ProgressCallback = std::function<void(const Progress&)>;
 struct RunControl {
   ProgressCallback on_progress;                 // may be empty
   const std::atomic<bool>* cancel = nullptr;    // may be null
+  simulation::ModelStore* models = nullptr;     // identified models to reuse and keep; may be null
 
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
   /// Throws Cancelled when the flag is set; call at least once per time step or iteration.
@@ -39,6 +44,7 @@ struct RunControl {
   RunControl part(double lo, double hi, std::string stage, bool own_stages = true) const {
     RunControl c;
     c.cancel = cancel;
+    c.models = models;
     if (on_progress)
       c.on_progress = [parent = on_progress, lo, hi, name = std::move(stage), own_stages](const Progress& p) {
         Progress q = p;

@@ -13,8 +13,8 @@
 
 namespace flutterlab::simulation {
 
-enum class CaseKind { steady, forced, response, flutter, flutter_sweep, closed_loop, suppression_map };
-enum class AeroModel { euler, theodorsen };
+enum class CaseKind { steady, forced, response, flutter, flutter_sweep, closed_loop, suppression_map, aero_rom };
+enum class AeroModel { euler, theodorsen, euler_rom };
 enum class TimeScheme { explicit_rk, dual_time };  // words: "explicit", "dual_time"
 enum class FlapCondition { free, locked };         // structure.flap
 enum class ActuatorDrive { angle, spring };        // actuator.drive
@@ -143,6 +143,22 @@ struct MapSpec {
   std::vector<double> rate_deg_per_tbar;
   AeroModel aero_model = AeroModel::theodorsen;  // the map's runs (Euler: about a minute per point)
   int seeds = 1;  // learning seeds per point (controller.seed, +1, ...): the outcome depends on the learning
+  int verify_points = 0;  // with aero_model euler_rom: also run the best and worst points with full Euler (0 or 2)
+};
+
+/// The reduced-order model of the Euler loads (flow.aero_model euler_rom, kind aero_rom;
+/// docs/engine.md "Reduced-order aerodynamics"): identified from pulse responses of the dual-time
+/// Euler solver at the case's flight condition.
+struct RomSpec {
+  double amplitude_deg = 0.05;      // pulse of pitch and flap (plunge: the same number in rad as h / b)
+  int steps_per_chord = 10;         // identification time steps per chord of travel: dt = 1 / (M this) c / a_inf
+  double chords = 40.0;             // length of each pulse response, chords of travel
+  double inner_drop_orders = 4.0;   // each step's pseudo-time iterations: residual drop
+  int inner_max = 80;               // ... and their cap
+  int max_order = 60;               // most states of the model
+  double singular_value_tolerance = 1e-7;  // keep Hankel singular values above this times the largest
+  double validation_amplitude_deg = 0.5;  // the combined excitation the model is checked against (its checked range)
+  double range_factor = 2.0;        // a run whose pitch or flap exceeds this many times the checked range gets a note
 };
 
 struct SweepSpec {
@@ -171,6 +187,7 @@ struct Case {
   TimelineSpec timeline;
   MapSpec map;
   SweepSpec sweep;
+  RomSpec rom;
   OutputSpec output;
 };
 

@@ -23,11 +23,14 @@ const Words<CaseKind>& case_kind_words() {
                                     {"flutter", CaseKind::flutter},
                                     {"flutter_sweep", CaseKind::flutter_sweep},
                                     {"closed_loop", CaseKind::closed_loop},
-                                    {"suppression_map", CaseKind::suppression_map}};
+                                    {"suppression_map", CaseKind::suppression_map},
+                                    {"aero_rom", CaseKind::aero_rom}};
   return w;
 }
 const Words<AeroModel>& aero_model_words() {
-  static const Words<AeroModel> w = {{"euler", AeroModel::euler}, {"theodorsen", AeroModel::theodorsen}};
+  static const Words<AeroModel> w = {{"euler", AeroModel::euler},
+                                          {"theodorsen", AeroModel::theodorsen},
+                                          {"euler_rom", AeroModel::euler_rom}};
   return w;
 }
 const Words<FlapCondition>& flap_condition_words() {
@@ -164,7 +167,8 @@ std::vector<FieldSpec> make_case_fields() {
     k.choices = words_list(case_kind_words());
     k.description =
         "What to run: steady flow, forced motion, open-loop free response, one flutter point, a "
-        "flutter sweep over Mach, a closed-loop (controlled) run, or a suppression map.";
+        "flutter sweep over Mach, a closed-loop (controlled) run, a suppression map, or the identification "
+        "of a reduced-order model of the Euler loads (aero_rom).";
     k.get = [](const Case& c) { return FieldValue(std::string(to_string(c.kind))); };
     k.set = [](Case& c, const FieldValue& v) { c.kind = *parse_case_kind(std::get<std::string>(v)); };
     f.push_back(std::move(k));
@@ -186,8 +190,9 @@ std::vector<FieldSpec> make_case_fields() {
   f.push_back(number("flow.alpha_deg", &Case::flow, &FlowSpec::alpha_deg, "deg", between(-20, 20),
                      "Mean incidence of the freestream."));
   f.push_back(choice("flow.aero_model", &Case::flow, &FlowSpec::aero_model, aero_model_words(),
-                     "Aerodynamics: 2-D Euler on a moving mesh, or Theodorsen's incompressible theory "
-                     "(finite-state in time)."));
+                     "Aerodynamics: 2-D Euler on a moving mesh, Theodorsen's incompressible theory "
+                     "(finite-state in time), or euler_rom: a reduced-order model identified from the Euler "
+                     "solver at the case's flight condition (rom.*), stored and reused."));
   f.push_back(choice("numerics.scheme", &Case::numerics, &NumericsSpec::scheme, time_scheme_words(),
                      "Unsteady time stepping: the paper's explicit 5-stage Runge-Kutta, or dual time "
                      "(BDF2 with pseudo-time sub-iterations)."));
@@ -379,6 +384,36 @@ std::vector<FieldSpec> make_case_fields() {
   f.push_back(number("map.seeds", &Case::map, &MapSpec::seeds, "runs", between(1, 50),
                      "suppression_map: learning seeds per grid point (controller.seed, controller.seed + 1, ...); "
                      "a point counts as suppressed when at least half of its runs suppress."));
+
+  f.push_back(number("map.verify_points", &Case::map, &MapSpec::verify_points, "points", between(0, 2),
+                     "suppression_map with aero_model euler_rom: run this many of the grid's points (the best, then the "
+                     "worst) again with full Euler and report the agreement (0: none)."));
+
+  // --- the reduced-order model (aero_model euler_rom, kind aero_rom) ---
+  f.push_back(number("rom.amplitude_deg", &Case::rom, &RomSpec::amplitude_deg, "deg", above_to(0.0, 2.0),
+                     "Identification: the one-step pulse of pitch and of flap (the plunge pulse is the same number in "
+                     "radians as h / b), well inside the linear range."));
+  f.push_back(number("rom.steps_per_chord", &Case::rom, &RomSpec::steps_per_chord, "steps", between(4, 40),
+                     "Identification: dual-time steps per chord of travel (dt = 1 / (M steps_per_chord) c / a_inf); "
+                     "10 resolves reduced frequencies to about 0.8 with 8 steps per period."));
+  f.push_back(number("rom.chords", &Case::rom, &RomSpec::chords, "chords", between(5, 200),
+                     "Identification: length of each pulse response in chords of travel (the loads must have settled)."));
+  f.push_back(number("rom.inner_drop_orders", &Case::rom, &RomSpec::inner_drop_orders, "orders", between(1, 8),
+                     "Identification: each step's pseudo-time iterations until the residual fell this much."));
+  f.push_back(number("rom.inner_max", &Case::rom, &RomSpec::inner_max, "iterations", between(1, 500),
+                     "Identification: the cap of each step's pseudo-time iterations."));
+  f.push_back(number("rom.max_order", &Case::rom, &RomSpec::max_order, "states", between(1, 200),
+                     "The model's most states (ERA order; lowered while the model is unstable)."));
+  f.push_back(number("rom.singular_value_tolerance", &Case::rom, &RomSpec::singular_value_tolerance, "",
+                     above_to(0.0, 0.1),
+                     "ERA keeps the Hankel singular values above this times the largest."));
+  f.push_back(number("rom.validation_amplitude_deg", &Case::rom, &RomSpec::validation_amplitude_deg, "deg",
+                     above_to(0.0, 10.0),
+                     "Identification: amplitude of the combined plunge, pitch and flap excitation the model is checked "
+                     "against with the full solver (the plunge in h / b is this in radians): the range it is checked for."));
+  f.push_back(number("rom.range_factor", &Case::rom, &RomSpec::range_factor, "", above_to(1.0, 1000.0),
+                     "A run with euler_rom whose pitch or flap exceeds this many times rom.validation_amplitude_deg gets "
+                     "a note: the model is linear about the mean flow and checked only that far."));
 
   // --- sweeps and output ---
   f.push_back(number_list("sweep.mach", &Case::sweep, &SweepSpec::mach, "", above_to(0, 0.95),

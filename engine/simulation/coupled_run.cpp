@@ -8,6 +8,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/linear_aero/wagner_finite_state.hpp"
 #include "engine/simulation/euler_aero_model.hpp"
+#include "engine/simulation/rom_aero_model.hpp"
 #include "engine/simulation/table_views.hpp"
 
 namespace flutterlab::simulation {
@@ -55,6 +56,7 @@ std::unique_ptr<AerodynamicModel> make_aerodynamic_model(const Case& c, FlapMode
   switch (c.flow.aero_model) {
     case AeroModel::theodorsen: return make_theodorsen_model(section_parameters(c), c.speed.ubar, flap);
     case AeroModel::euler: return make_euler_model(c, flap, control, start);
+    case AeroModel::euler_rom: return make_rom_model(c, flap, family_rom(c, control, start));
   }
   throw InvalidInput("flow.aero_model", "unknown aerodynamic model");
 }

@@ -79,7 +79,7 @@ namespace flutterlab::simulation {
 class AerodynamicModel {
  public:
   virtual ~AerodynamicModel() = default;
-  /// The word of the case document: "theodorsen", "euler", "none" (wind off).
+  /// The word of the case document: "theodorsen", "euler", "euler_rom", "none" (wind off).
   virtual std::string_view name() const = 0;
   /// The structure it advances (parameters, Ubar, free or driven flap).
   virtual const structure::SectionDynamics& section() const = 0;
@@ -126,8 +126,10 @@ std::unique_ptr<AerodynamicModel> make_wind_off_model(const structure::SectionPa
 /// model made with it solves the start and keeps it here, the others start from it when their
 /// initial pose (xi, alpha, beta) is the same. The steady flow depends on none of these, so this
 /// only saves the steady solves.
+struct ObtainedRom;
 struct SteadyStartCache {
   std::shared_ptr<const flow::FlowSnapshot> flow;
+  std::shared_ptr<const ObtainedRom> rom;  // euler_rom: the family's reduced-order model (aero_rom_run.hpp)
 };
 
 /// The model the case asks for (flow.aero_model). Euler (engine/simulation/euler_aero_model.hpp)

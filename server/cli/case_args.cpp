@@ -35,6 +35,7 @@ CaseArgs parse_case_args(const Args& args) {
       if (eq == std::string::npos || eq == 0) throw InvalidInput("argv", "--set takes path=value, got '" + kv + "'");
       overrides[kv.substr(0, eq)] = parse_value(kv.substr(eq + 1));
     } else if (a == "--out") out.out_dir = next("--out");
+    else if (a == "--data") out.data_dir = next("--data");
     else if (a == "--format") {
       out.format = next("--format");
       if (out.format != "json" && out.format != "csv") throw InvalidInput("argv", "--format is json or csv");

@@ -14,6 +14,7 @@
 #include "server/cli/case_args.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/vtk_output.hpp"
+#include "server/jobs/stored_models.hpp"
 #include "engine/core/version.hpp"
 #include "server/json/case_json.hpp"
 #include "server/json/result_json.hpp"
@@ -103,12 +104,14 @@ ProgressCallback stderr_progress() {
 int run_command(const Args& args) {
   if (wants_help(args)) {
     std::cout << "usage: flutterlab run (CASE.json | --preset NAME) [--set PATH=VALUE]... [--out DIR]\n"
-                 "                      [--format json|csv] [--quiet]\n"
+                 "                      [--format json|csv] [--quiet] [--data DIR]\n"
                  "  runs one case and prints its result (JSON, or the histories as CSV)\n"
               << case_usage
               << "  --out DIR          also write result.json, history.csv, each table as CSV, flow.vtk, and flow.pvd\n"
                  "                     with a .vts per flow snapshot (output.field_snapshots_tbar) there\n"
-                 "  --quiet            no progress on stderr (a bar on a terminal, JSON lines otherwise)\n";
+                 "  --quiet            no progress on stderr (a bar on a terminal, JSON lines otherwise)\n"
+                 "  --data DIR         reuse and keep identified models (flow.aero_model euler_rom) in the store of\n"
+                 "                     data folder DIR (the server's --data folder shares them with its jobs)\n";
     return 0;
   }
   try {
@@ -116,6 +119,16 @@ int run_command(const Args& args) {
     const simulation::Case c = resolve_case(a);
     RunControl control;
     if (!a.quiet) control.on_progress = stderr_progress();
+    // --data DIR: identified models (flow.aero_model euler_rom) are taken from and kept in that
+    // folder's store, the server's own when it is the server's data folder.
+    std::optional<store::JobStore> store;
+    std::optional<jobs::StoredModels> models;
+    if (a.data_dir) {
+      std::filesystem::create_directories(*a.data_dir);
+      store.emplace(std::filesystem::path(*a.data_dir) / "flutterlab.sqlite3");
+      models.emplace(*store, *a.data_dir);
+      control.models = &*models;
+    }
     const simulation::RunResult r = analysis::run_case(c, control);
     const json result = server::result_to_json(r, c);
     if (a.out_dir) {

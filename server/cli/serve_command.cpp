@@ -70,6 +70,8 @@ http::ServerOptions parse_serve_options(const Args& args) {
     std::filesystem::create_directories(o.slurm.shared_dir);
     o.slurm.shared_dir = std::filesystem::absolute(o.slurm.shared_dir);
     if (o.slurm.flutterlab_binary.empty()) o.slurm.flutterlab_binary = std::filesystem::read_symlink("/proc/self/exe");
+    // Array tasks share the server's identified models (euler_rom) when they see its data folder.
+    o.slurm.models_dir = std::filesystem::absolute(o.data_dir);
   }
   if (!o.web_dir.empty() && !std::filesystem::is_directory(o.web_dir))
     throw InvalidInput("argv", "--web " + o.web_dir.string() + " is not a folder");

@@ -9,6 +9,7 @@
 
 #include "engine/core/version.hpp"
 #include "server/jobs/result_files.hpp"
+#include "server/jobs/stored_models.hpp"
 #include "server/json/case_json.hpp"
 
 namespace flutterlab::jobs {
@@ -138,6 +139,8 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
       const simulation::Case c = server::case_from_json(nlohmann::json::parse(job.case_json));
       RunControl control;
       control.cancel = &running->stop;
+      StoredModels models(*ctx_.store, ctx_.data_dir);  // euler_rom: identified models, shared by every job
+      control.models = &models;
       auto last_write = std::chrono::steady_clock::now() - std::chrono::seconds(1);
       double shown = 0.0;  // the fraction a person saw: it only grows
       control.on_progress = [&](const Progress& p) {

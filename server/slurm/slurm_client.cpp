@@ -108,7 +108,8 @@ ArrayJob SlurmClient::submit_array(const std::string& name, const fs::path& dir,
   script += "set -u\n";
   script += "i=$SLURM_ARRAY_TASK_ID\n";
   script += "exec " + shell_quote(options_.flutterlab_binary.string()) + " run " + shell_quote((d / "points").string()) +
-            "/$i.json --quiet --out " + shell_quote((d / "results").string()) + "/$i >/dev/null 2>" +
+            "/$i.json --quiet" + (options_.models_dir.empty() ? std::string() : " --data " + shell_quote(options_.models_dir.string())) +
+            " --out " + shell_quote((d / "results").string()) + "/$i >/dev/null 2>" +
             shell_quote((d / "logs").string()) + "/$i.err\n";
   write_text(dir / "array.sbatch", script);
 
