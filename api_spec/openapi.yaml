@@ -1582,7 +1582,8 @@ components:
       properties:
         kind:
           description: "What to run: steady flow, forced motion, open-loop free response, one flutter point, a flutter
-            sweep over Mach, a closed-loop (controlled) run, or a suppression map."
+            sweep over Mach, a closed-loop (controlled) run, a suppression map, or the identification of a
+            reduced-order model of the Euler loads (aero_rom)."
           type: string
           enum:
             - steady
@@ -1592,6 +1593,7 @@ components:
             - flutter_sweep
             - closed_loop
             - suppression_map
+            - aero_rom
           default: steady
           x-unit: ""
         airfoil:
@@ -1656,12 +1658,14 @@ components:
               default: 0
               x-unit: deg
             aero_model:
-              description: "Aerodynamics: 2-D Euler on a moving mesh, or Theodorsen's incompressible theory (finite-state in
-                time)."
+              description: "Aerodynamics: 2-D Euler on a moving mesh, Theodorsen's incompressible theory (finite-state in
+                time), or euler_rom: a reduced-order model identified from the Euler solver at the case's
+                flight condition (rom.*), stored and reused."
               type: string
               enum:
                 - euler
                 - theodorsen
+                - euler_rom
               default: euler
               x-unit: ""
         numerics:
@@ -2223,6 +2227,7 @@ components:
               enum:
                 - euler
                 - theodorsen
+                - euler_rom
               default: theodorsen
               x-unit: ""
             seeds:
@@ -2233,6 +2238,88 @@ components:
               maximum: 50
               default: 1
               x-unit: runs
+            verify_points:
+              description: "suppression_map with aero_model euler_rom: run this many of the grid's points (the best, then
+                the worst) again with full Euler and report the agreement (0: none). Unit: points."
+              type: integer
+              minimum: 0
+              maximum: 2
+              default: 0
+              x-unit: points
+        rom:
+          type: object
+          additionalProperties: false
+          properties:
+            amplitude_deg:
+              description: "Identification: the one-step pulse of pitch and of flap (the plunge pulse is the same number in
+                radians as h / b), well inside the linear range. Unit: deg."
+              type: number
+              exclusiveMinimum: 0
+              maximum: 2
+              default: 0.05
+              x-unit: deg
+            steps_per_chord:
+              description: "Identification: dual-time steps per chord of travel (dt = 1 / (M steps_per_chord) c / a_inf); 10
+                resolves reduced frequencies to about 0.8 with 8 steps per period. Unit: steps."
+              type: integer
+              minimum: 4
+              maximum: 40
+              default: 10
+              x-unit: steps
+            chords:
+              description: "Identification: length of each pulse response in chords of travel (the loads must have settled).
+                Unit: chords."
+              type: number
+              minimum: 5
+              maximum: 200
+              default: 40
+              x-unit: chords
+            inner_drop_orders:
+              description: "Identification: each step's pseudo-time iterations until the residual fell this much. Unit:
+                orders."
+              type: number
+              minimum: 1
+              maximum: 8
+              default: 4
+              x-unit: orders
+            inner_max:
+              description: "Identification: the cap of each step's pseudo-time iterations. Unit: iterations."
+              type: integer
+              minimum: 1
+              maximum: 500
+              default: 80
+              x-unit: iterations
+            max_order:
+              description: "The model's most states (ERA order; lowered while the model is unstable). Unit: states."
+              type: integer
+              minimum: 1
+              maximum: 200
+              default: 60
+              x-unit: states
+            singular_value_tolerance:
+              description: ERA keeps the Hankel singular values above this times the largest.
+              type: number
+              exclusiveMinimum: 0
+              maximum: 0.1
+              default: 1e-7
+              x-unit: ""
+            validation_amplitude_deg:
+              description: "Identification: amplitude of the combined plunge, pitch and flap excitation the model is checked
+                against with the full solver (the plunge in h / b is this in radians): the range it is checked
+                for. Unit: deg."
+              type: number
+              exclusiveMinimum: 0
+              maximum: 10
+              default: 0.5
+              x-unit: deg
+            range_factor:
+              description: "A run with euler_rom whose pitch or flap exceeds this many times rom.validation_amplitude_deg
+                gets a note: the model is linear about the mean flow and checked only that far."
+              type: number
+              exclusiveMinimum: 1
+              maximum: 1000
+              default: 2
+              x-unit: ""
         sweep:
           type: object
           additionalProperties: false

@@ -29,14 +29,28 @@ double divergence_growth(const std::vector<cd>& ev) {
     if (std::abs(l.imag()) <= oscillatory) g = std::max(g, l.real());
   return g;
 }
-// Bisection of f's sign change in (lo, hi) (f(lo) < 0 <= f(hi)) to a relative 1e-10.
+// The root of f in (lo, hi), f(lo) < 0 <= f(hi), by Illinois false position to a relative 1e-10 (a
+// handful of evaluations where f is smooth; bisection steps where it is not).
 template <class F>
-double bisect(const F& f, double lo, double hi) {
-  for (int i = 0; i < 200 && hi - lo > 1e-10 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (f(mid) < 0.0 ? lo : hi) = mid;
+double find_crossing(const F& f, double lo, double hi) {
+  double f_lo = f(lo), f_hi = f(hi);
+  int side = 0;
+  for (int i = 0; i < 100 && hi - lo > 1e-10 * hi; ++i) {
+    double x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+    const double fx = f(x);
+    if (fx < 0.0) {
+      lo = x, f_lo = fx;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = x, f_hi = fx;
+      if (side == 1) f_lo *= 0.5;
+      side = 1;
+    }
+    if (fx == 0.0) return x;
   }
-  return 0.5 * (lo + hi);
+  return f_hi < -f_lo ? hi : lo;
 }
 
 }  // namespace
@@ -51,7 +65,7 @@ std::vector<cd> rom_section_eigenvalues(const simulation::Case& c, const rom::Ae
 RomFlutter compute_rom_flutter(const simulation::Case& c, const rom::AeroRom& m) {
   RomFlutter out;
   const double u_lo = 0.05, u_hi = std::max(10.0, 3.0 * c.speed.ubar);
-  constexpr int n_scan = 160;
+  constexpr int n_scan = 48;  // the V-g table's speeds; the crossing is refined between two of them
   std::vector<double> ubars(n_scan);
   for (int i = 0; i < n_scan; ++i) ubars[i] = u_lo * std::pow(u_hi / u_lo, double(i) / (n_scan - 1));
   out.largest_ubar_scanned = u_hi;
@@ -87,7 +101,7 @@ RomFlutter compute_rom_flutter(const simulation::Case& c, const rom::AeroRom& m)
     const double growth = flutter_growth(ev), divergence = divergence_growth(ev);
     if (!out.found && i > 0 && previous_growth < 0.0 && growth >= 0.0) {
       out.found = true;
-      out.ubar = bisect([&](double x) { return flutter_growth(rom_section_eigenvalues(c, m, x)); }, ubars[i - 1], u);
+      out.ubar = find_crossing([&](double x) { return flutter_growth(rom_section_eigenvalues(c, m, x)); }, ubars[i - 1], u);
       const std::vector<cd> at = rom_section_eigenvalues(c, m, out.ubar);
       cd critical(0.0, 0.0);
       double best = -std::numeric_limits<double>::infinity();
@@ -100,7 +114,7 @@ RomFlutter compute_rom_flutter(const simulation::Case& c, const rom::AeroRom& m)
     }
     if (out.divergence_ubar == 0.0 && i > 0 && previous_divergence < 0.0 && divergence >= 0.0)
       out.divergence_ubar =
-          bisect([&](double x) { return divergence_growth(rom_section_eigenvalues(c, m, x)); }, ubars[i - 1], u);
+          find_crossing([&](double x) { return divergence_growth(rom_section_eigenvalues(c, m, x)); }, ubars[i - 1], u);
     previous_growth = growth;
     previous_divergence = divergence;
   }

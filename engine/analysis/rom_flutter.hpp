@@ -3,7 +3,7 @@
 // the coupled linear system (engine/rom/rom_section.hpp), z' = F(Ubar) z in tau. An eigenvalue
 // lambda = sigma + i omega is a mode with frequency ratio omega / omega_alpha, damping
 // g = 2 sigma / omega and growth 2 pi sigma per tbar. The flutter speed is the lowest Ubar where an
-// oscillatory eigenvalue crosses into the right half plane (a scan over Ubar, then bisection); a
+// oscillatory eigenvalue crosses into the right half plane (a scan over Ubar, then false position); a
 // real eigenvalue crossing there is static divergence. The V-g / V-f table follows the structural
 // modes by continuation from the lowest speed, where they are the section's uncoupled vibrations.
 #include <complex>

@@ -124,26 +124,90 @@ simulation::RunResult gather_map(const simulation::Case& c, const std::vector<si
   return result;
 }
 
+namespace {
+// map.verify_points with euler_rom: the best grid point (suppressed, shortest time) and the worst
+// (not suppressed, or the slowest), each with its first seed, again with full Euler.
+void verify_with_full_euler(const simulation::Case& c, const std::vector<simulation::Case>& runs,
+                            const std::vector<simulation::RunResult>& results, simulation::RunResult& map_result,
+                            const RunControl& control) {
+  const int n_seeds = std::max(1, c.map.seeds);
+  const std::size_t n_points = runs.size() / static_cast<std::size_t>(n_seeds);
+  const simulation::ResultTable* map = map_result.table("map");
+  if (map == nullptr || n_points == 0) return;
+  // Score: suppressed fraction first, then the time to suppress (shorter is better).
+  auto score = [&](std::size_t p) {
+    const std::vector<double>& row = map->rows[p];
+    const double t = std::isnan(row[4]) ? 1e6 : row[4];
+    return row[5] * 1e7 - t;
+  };
+  std::vector<std::size_t> picks;
+  std::size_t best = 0, worst = 0;
+  for (std::size_t p = 1; p < n_points; ++p) {
+    if (score(p) > score(best)) best = p;
+    if (score(p) < score(worst)) worst = p;
+  }
+  picks.push_back(best);
+  if (c.map.verify_points > 1 && worst != best) picks.push_back(worst);
+  simulation::ResultTable t{"map_verification",
+                            {"beta_max_deg", "sample_period_tau", "rate", "seed", "rom_suppressed", "euler_suppressed",
+                             "rom_tbar_half", "euler_tbar_half", "rom_peak_alpha_deg", "euler_peak_alpha_deg"},
+                            {}, {}};
+  int agree = 0;
+  simulation::SteadyStartCache start;
+  for (std::size_t i = 0; i < picks.size(); ++i) {
+    const std::size_t k = picks[i] * static_cast<std::size_t>(n_seeds);
+    simulation::Case run = runs[k];
+    run.flow.aero_model = simulation::AeroModel::euler;
+    const RunControl part = control.part(static_cast<double>(i) / picks.size(), static_cast<double>(i + 1) / picks.size(),
+                                         "full-Euler check of point " + std::to_string(picks[i] + 1));
+    simulation::RunResult e = simulation::run_closed_loop(run, part, {&start, false});
+    add_closed_loop_summary(run, e);
+    const simulation::RunResult& r = results[k];
+    const double rs = number(r, "suppressed"), es = number(e, "suppressed");
+    agree += rs == es ? 1 : 0;
+    t.rows.push_back({run.actuator.beta_max_deg, run.controller.sample_period_tau, run.actuator.rate_deg_per_tbar,
+                      static_cast<double>(run.controller.seed), rs, es, number(r, "tbar_half"), number(e, "tbar_half"),
+                      number(r, "peak_alpha_deg"), number(e, "peak_alpha_deg")});
+  }
+  map_result.tables.push_back(std::move(t));
+  map_result.set("map_verified_points", static_cast<double>(picks.size()));
+  map_result.set("map_verified_agreement", static_cast<double>(agree));
+  map_result.notes.push_back("map.verify_points: " + std::to_string(agree) + " of " + std::to_string(picks.size()) +
+                             " points checked with full Euler (first seed; the best point, then the worst) have the "
+                             "outcome the reduced-order model gave (table map_verification)");
+}
+}  // namespace
+
 // The runs of expand_map one after another here; a dispatcher (the Slurm executor) may run each as
-// its own task and call gather_map on their results.
+// its own task and call gather_map on their results (without map.verify_points' full-Euler checks,
+// which run here only).
 simulation::RunResult run_suppression_map(const simulation::Case& c, const RunControl& control) {
   const std::vector<simulation::Case> runs = expand_map(c);
   std::vector<simulation::RunResult> results;
   results.reserve(runs.size());
   simulation::SteadyStartCache start;  // the runs differ in the controller and actuator only
+  const bool verify = c.map.aero_model == simulation::AeroModel::euler_rom && c.map.verify_points > 0;
+  const RunControl grid = verify ? control.part(0.0, 0.5, "", false) : control;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    control.check_cancelled();
+    grid.check_cancelled();
     std::ostringstream stage;
     stage << "run " << i + 1 << " of " << runs.size() << " (beta_max " << runs[i].actuator.beta_max_deg << " deg, seed "
           << runs[i].controller.seed << ")";
     const double n = static_cast<double>(runs.size());
-    const RunControl part = control.part(static_cast<double>(i) / n, static_cast<double>(i + 1) / n, stage.str());
+    const RunControl part = grid.part(static_cast<double>(i) / n, static_cast<double>(i + 1) / n, stage.str());
     part.report({0.0, ""});
     simulation::RunResult r = simulation::run_closed_loop(runs[i], part, {&start, false});
     add_closed_loop_summary(runs[i], r);
     results.push_back(std::move(r));
   }
   simulation::RunResult result = gather_map(c, results);
+  if (c.map.aero_model == simulation::AeroModel::euler_rom && !results.empty()) {
+    for (const std::string& note : results.front().notes)
+      if (note.rfind("euler_rom: the reduced-order model", 0) == 0) result.notes.push_back(note);
+    for (const char* key : {"rom_reused", "rom_key", "rom_order", "rom_validation_error_max"})
+      if (const simulation::SummaryValue* v = results.front().find(key)) result.set(key, *v);
+  }
+  if (verify) verify_with_full_euler(c, runs, results, result, control.part(0.5, 1.0, ""));
   control.report({1.0, "done"});
   return result;
 }

@@ -101,6 +101,27 @@ const std::vector<SummaryField>& summary_fields() {
       {"power_nondimensional_at_tbar", "", "nondimensional power, Eq. 34, at timeline.power_at_tbar",
        "timeline.power_at_tbar"},
       {"points_suppressed", "", "cells of the map where flutter was suppressed"},
+      // The reduced-order model (kind aero_rom; runs with flow.aero_model euler_rom).
+      {"rom_order", "states", "states of the reduced-order model of the Euler loads"},
+      {"rom_time_step", "c/a_inf", "time step of the identification (the discrete model's sample interval)"},
+      {"rom_mach", "Mach", "Mach number the model was identified at"},
+      {"rom_amplitude_deg", "deg", "amplitude of the identification pulses"},
+      {"rom_checked_amplitude_deg", "deg", "amplitude of the combined excitation the model was checked against"},
+      {"rom_steady_cl", "", "lift coefficient of the steady flow the model is linear about"},
+      {"rom_steady_cm", "", "moment coefficient about the elastic axis of that steady flow"},
+      {"rom_steady_ch", "", "hinge moment coefficient of that steady flow"},
+      {"rom_validation_error_cl", "", "relative RMS error of the model's Cl against the Euler solver on the check"},
+      {"rom_validation_error_cm", "", "relative RMS error of the model's Cm against the Euler solver on the check"},
+      {"rom_validation_error_ch", "", "relative RMS error of the model's Ch against the Euler solver on the check"},
+      {"rom_validation_error_max", "", "the largest of the model's three check errors"},
+      {"rom_largest_growth_rate", "1/(c/a_inf)", "largest real part of the model's own eigenvalues (below 0: stable)"},
+      {"rom_identification_steps", "", "dual-time steps of the identification (pulse and check runs)"},
+      {"rom_inner_iterations", "", "pseudo-time iterations (multigrid cycles) of the identification"},
+      {"rom_reused", "yes/no", "whether the run took a stored model instead of identifying one"},
+      {"rom_key", "", "the key the model is stored under (the input hash of its aero_rom case; empty without a store)"},
+      {"rom_divergence_ubar", "Ubar", "static divergence speed of the coupled model eigenvalues (flap free), where found"},
+      {"map_verified_points", "", "suppression_map with euler_rom: grid points run again with full Euler"},
+      {"map_verified_agreement", "", "of those, the points whose outcome (suppressed or not) full Euler confirms"},
   };
   return fields;
 }

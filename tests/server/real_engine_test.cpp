@@ -73,3 +73,49 @@ TEST(RealEngine, AClassicalFlutterPointIsAnsweredSynchronously) {
   ASSERT_TRUE(result["summary"].contains("flutter_ubar")) << result["summary"].dump();
   EXPECT_GT(result["summary"]["flutter_ubar"].get<double>(), 0.0);
 }
+
+// flow.aero_model euler_rom behind the API: the first job identifies the model and stores it as the
+// result of its aero_rom case; a later job at the same flight condition (another speed and mass
+// ratio) reuses it under the same key, and a job of the aero_rom case itself is answered from the
+// cache. A short identification on the coarse mesh keeps this quick.
+TEST(RealEngine, AnIdentifiedModelIsStoredAndReusedByLaterJobsAtTheCondition) {
+  TestServer server({}, 0, flutterlab::cli::engine_runner());
+  auto c = server.client();
+  const json rom = {{"chords", 10.0}, {"steps_per_chord", 8}, {"inner_drop_orders", 2.0}};
+  json doc = {{"kind", "flutter"},
+              {"airfoil", {{"name", "NACA64A006"}}},
+              {"mesh", {{"preset", "coarse"}}},
+              {"flow", {{"aero_model", "euler_rom"}, {"mach", 0.5}}},
+              {"structure", {{"mu", 35.05}}},
+              {"rom", rom}};
+  auto run = [&](const json& d) {
+    const json job = body_json(post_json(c, "/v1/jobs", d));
+    const json done = wait_for_job(c, job["id"], is_terminal_state, 300.0);
+    EXPECT_EQ(done["state"], "succeeded") << done.dump().substr(0, 400);
+    return std::make_pair(done, body_json(c.Get(("/v1/jobs/" + std::to_string(job["id"].get<long long>()) + "/result").c_str())));
+  };
+  const auto [first_job, first] = run(doc);
+  EXPECT_EQ(first["summary"]["rom_reused"], false);
+  const std::string key = first["summary"]["rom_key"];
+  EXPECT_EQ(key.size(), 64u) << "the input hash of the aero_rom case";
+  ASSERT_TRUE(first["summary"].contains("flutter_ubar")) << first["summary"].dump();
+
+  doc["speed"] = {{"ubar", 1.5}};
+  doc["structure"]["mu"] = 50.0;
+  const auto [second_job, second] = run(doc);
+  EXPECT_EQ(second["summary"]["rom_reused"], true);
+  EXPECT_EQ(second["summary"]["rom_key"], key);
+  EXPECT_GT(second["summary"]["flutter_ubar"].get<double>(), first["summary"]["flutter_ubar"].get<double>())
+      << "a heavier section flutters faster";
+
+  const json identification = {{"kind", "aero_rom"},
+                               {"airfoil", {{"name", "NACA64A006"}}},
+                               {"mesh", {{"preset", "coarse"}}},
+                               {"flow", {{"mach", 0.5}}},
+                               {"rom", rom}};
+  const auto [third_job, model] = run(identification);
+  EXPECT_EQ(third_job["cached"], true) << "the model the first job stored";
+  EXPECT_EQ(model["kind"], "aero_rom");
+  EXPECT_EQ(model["summary"]["rom_order"], first["summary"]["rom_order"]);
+  EXPECT_TRUE(model["tables"].contains("rom_state_space"));
+}

@@ -1,0 +1,104 @@
+// Issue 17's speed table: the reduced-order model against full Euler, measured in one run.
+//   bench_rom_bench [--mesh paper] [--runs N] [--euler]
+// identification (once), a flutter point with the stored model, fig4 with euler_rom, a suppression
+// map of 8 points x 50 learning seeds with euler_rom; with --euler also fig4 and the 64A006 flutter
+// point with full Euler. Medians of --runs runs (wall clock) where a run is short.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/analysis/run_case.hpp"
+#include "engine/simulation/aero_rom_run.hpp"
+#include "engine/simulation/model_store.hpp"
+#include "engine/simulation/presets.hpp"
+
+using namespace flutterlab;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+class MemoryStore final : public simulation::ModelStore {
+ public:
+  std::string key(const simulation::Case& c) override {
+    return c.airfoil.name + c.mesh.preset + std::to_string(c.flow.mach) + std::to_string(c.flow.alpha_deg);
+  }
+  std::optional<simulation::RunResult> find(const simulation::Case& c) override {
+    auto it = models.find(key(c));
+    if (it == models.end()) return std::nullopt;
+    return it->second;
+  }
+  void put(const simulation::Case& c, const simulation::RunResult& r) override { models.emplace(key(c), r); }
+  std::map<std::string, simulation::RunResult> models;
+};
+
+template <class F>
+double median_seconds(int runs, const F& f) {
+  std::vector<double> t;
+  for (int i = 0; i < runs; ++i) {
+    const auto t0 = Clock::now();
+    f();
+    t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mesh = "paper";
+  int runs = 5;
+  bool euler = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--mesh" && i + 1 < argc) mesh = argv[++i];
+    else if (a == "--runs" && i + 1 < argc) runs = std::stoi(argv[++i]);
+    else if (a == "--euler") euler = true;
+  }
+  MemoryStore store;
+  RunControl control;
+  control.models = &store;
+  simulation::Case flutter = simulation::find_preset("open_loop_64a006")->value;
+  flutter.kind = simulation::CaseKind::flutter;
+  flutter.mesh.preset = mesh;
+  flutter.flow.aero_model = simulation::AeroModel::euler_rom;
+  std::printf("64A006, M 0.85, %s mesh; wall clock, medians of %d runs where marked\n", mesh.c_str(), runs);
+  simulation::RunResult first;
+  const double t_id = median_seconds(1, [&] { first = analysis::run_case(flutter, control); });
+  std::printf("%-52s %9.3f s   (order %.0f)\n", "flutter with euler_rom, identification included", t_id,
+              first.number("rom_order"));
+  simulation::RunResult stored;
+  const double t_flutter = median_seconds(runs, [&] { stored = analysis::run_case(flutter, control); });
+  std::printf("%-52s %9.4f s   (median; Ubar %.4f, reused %s)\n", "flutter with the stored model", t_flutter,
+              stored.number("flutter_ubar"), stored.number("rom_reused") == 1.0 ? "yes" : "no");
+  simulation::Case fig4 = simulation::find_preset("fig4")->value;
+  fig4.mesh.preset = mesh;
+  fig4.flow.aero_model = simulation::AeroModel::euler_rom;
+  simulation::RunResult loop;
+  const double t_fig4 = median_seconds(runs, [&] { loop = analysis::run_case(fig4, control); });
+  std::printf("%-52s %9.4f s   (median; suppressed %s, tbar_half %.2f)\n", "fig4 with euler_rom", t_fig4,
+              loop.number("suppressed") == 1.0 ? "yes" : "no", loop.number("tbar_half"));
+  simulation::Case map = fig4;
+  map.kind = simulation::CaseKind::suppression_map;
+  map.map.aero_model = simulation::AeroModel::euler_rom;
+  map.map.beta_max_deg = {1.0, 2.0, 3.0, 4.0};
+  map.map.sample_period_tau = {1.2566370614359172, 2.5132741228718345};
+  map.map.seeds = 50;
+  simulation::RunResult m;
+  const double t_map = median_seconds(1, [&] { m = analysis::run_case(map, control); });
+  std::printf("%-52s %9.3f s   (%.0f of 8 points suppressed)\n", "suppression map 8 points x 50 seeds, euler_rom", t_map,
+              m.number("points_suppressed"));
+  if (euler) {
+    fig4.flow.aero_model = simulation::AeroModel::euler;
+    const double t_e4 = median_seconds(1, [&] { loop = analysis::run_case(fig4); });
+    std::printf("%-52s %9.3f s   (suppressed %s, tbar_half %.2f)\n", "fig4 with full Euler", t_e4,
+                loop.number("suppressed") == 1.0 ? "yes" : "no", loop.number("tbar_half"));
+    flutter.flow.aero_model = simulation::AeroModel::euler;
+    flutter.speed.ubar = 3.0;
+    flutter.timeline.tbar_end = 6.0;
+    const double t_ef = median_seconds(1, [&] { stored = analysis::run_case(flutter); });
+    std::printf("%-52s %9.3f s   (Ubar %.4f)\n", "flutter with full Euler", t_ef, stored.number("flutter_ubar"));
+  }
+  return 0;
+}
