@@ -65,7 +65,7 @@ std::vector<cd> rom_section_eigenvalues(const simulation::Case& c, const rom::Ae
 RomFlutter compute_rom_flutter(const simulation::Case& c, const rom::AeroRom& m) {
   RomFlutter out;
   const double u_lo = 0.05, u_hi = std::max(10.0, 3.0 * c.speed.ubar);
-  constexpr int n_scan = 48;  // the V-g table's speeds; the crossing is refined between two of them
+  constexpr int n_scan = 32;  // the V-g table's speeds; the crossing is refined between two of them
   std::vector<double> ubars(n_scan);
   for (int i = 0; i < n_scan; ++i) ubars[i] = u_lo * std::pow(u_hi / u_lo, double(i) / (n_scan - 1));
   out.largest_ubar_scanned = u_hi;

@@ -179,5 +179,26 @@ TEST_F(AeroRomCoarse, ClosedLoopAndResponseRunWithTheModelAndSayWhereItCameFrom)
   EXPECT_TRUE(says);
 }
 
+TEST_F(AeroRomCoarse, SuppressionMapWithTheModelChecksItsBestPointWithFullEuler) {
+  Case c = find_preset("fig4")->value;
+  c.mesh.preset = "coarse";
+  c.kind = CaseKind::suppression_map;
+  c.map.aero_model = AeroModel::euler_rom;
+  c.map.beta_max_deg = {0.5, 2.0};
+  c.map.sample_period_tau = {c.controller.sample_period_tau};
+  c.map.verify_points = 1;
+  RunControl control;
+  control.models = store_;
+  const RunResult r = analysis::run_case(c, control);
+  const ResultTable* v = r.table("map_verification");
+  ASSERT_NE(v, nullptr);
+  ASSERT_EQ(v->rows.size(), 1u);
+  EXPECT_EQ(r.number("map_verified_points"), 1.0);
+  const double agreement = r.number("map_verified_agreement");
+  EXPECT_TRUE(agreement == 0.0 || agreement == 1.0);
+  EXPECT_EQ(agreement, v->rows[0][4] == v->rows[0][5] ? 1.0 : 0.0) << "the summary counts the table's agreement";
+  EXPECT_TRUE(std::get<bool>(*r.find("rom_reused")));
+}
+
 }  // namespace
 }  // namespace flutterlab::simulation
