@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -19,20 +18,6 @@ using namespace flutterlab;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-class MemoryStore final : public simulation::ModelStore {
- public:
-  std::string key(const simulation::Case& c) override {
-    return c.airfoil.name + c.mesh.preset + std::to_string(c.flow.mach) + std::to_string(c.flow.alpha_deg);
-  }
-  std::optional<simulation::RunResult> find(const simulation::Case& c) override {
-    auto it = models.find(key(c));
-    if (it == models.end()) return std::nullopt;
-    return it->second;
-  }
-  void put(const simulation::Case& c, const simulation::RunResult& r) override { models.emplace(key(c), r); }
-  std::map<std::string, simulation::RunResult> models;
-};
-
 template <class F>
 double median_seconds(int runs, const F& f) {
   std::vector<double> t;
@@ -56,7 +41,7 @@ int main(int argc, char** argv) {
     else if (a == "--runs" && i + 1 < argc) runs = std::stoi(argv[++i]);
     else if (a == "--euler") euler = true;
   }
-  MemoryStore store;
+  simulation::MemoryModelStore store;
   RunControl control;
   control.models = &store;
   simulation::Case flutter = simulation::find_preset("open_loop_64a006")->value;

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <string>
 
 #include "engine/core/errors.hpp"
 #include "engine/core/types.hpp"
 #include "engine/rom/identification.hpp"
+#include "engine/simulation/case_fields.hpp"
 #include "engine/simulation/euler_setup.hpp"
 #include "engine/simulation/model_store.hpp"
 #include "engine/simulation/table_views.hpp"
@@ -214,6 +216,42 @@ ObtainedRom obtain_rom(const Case& c, const RunControl& control) {
   // From the result, as a stored copy would be: an identified and a reused model are the same numbers.
   out.model = std::make_shared<const rom::AeroRom>(rom_from_result(identified));
   return out;
+}
+
+std::string MemoryModelStore::key(const Case& c) {
+  // Every field of the case document, exactly (the server's key is the hash of the same fields).
+  std::string text;
+  char number[32];
+  for (const FieldSpec& f : case_fields()) {
+    text += f.path + "=";
+    const FieldValue v = f.get(c);
+    if (const double* x = std::get_if<double>(&v)) {
+      std::snprintf(number, sizeof number, "%.17g", *x);
+      text += number;
+    } else if (const long long* i = std::get_if<long long>(&v)) {
+      text += std::to_string(*i);
+    } else if (const bool* b = std::get_if<bool>(&v)) {
+      text += *b ? "true" : "false";
+    } else if (const std::string* w = std::get_if<std::string>(&v)) {
+      text += *w;
+    } else if (const auto* xs = std::get_if<std::vector<double>>(&v)) {
+      for (double y : *xs) {
+        std::snprintf(number, sizeof number, "%.17g,", y);
+        text += number;
+      }
+    }
+    text += "\n";
+  }
+  return text;
+}
+std::optional<RunResult> MemoryModelStore::find(const Case& c) {
+  const auto it = stored_.find(key(c));
+  if (it == stored_.end()) return std::nullopt;
+  return it->second;
+}
+void MemoryModelStore::put(const Case& c, const RunResult& r) {
+  ++puts_;
+  stored_.emplace(key(c), r);
 }
 
 void record_rom_use(const Case& c, const ObtainedRom& rom, double peak_alpha_deg, double peak_beta_deg,

@@ -4,6 +4,7 @@
 // identifies one, and gives the store what it identified. The server's store is its result cache
 // (the key is the case's input hash, so the model is also the result of a POST of that case); the
 // CLI's is the --data folder's. Without a store a run identifies its model itself.
+#include <map>
 #include <optional>
 #include <string>
 
@@ -21,6 +22,21 @@ class ModelStore {
   virtual std::optional<RunResult> find(const Case& identification) = 0;
   /// Keeps the result of `identification` (first writer wins).
   virtual void put(const Case& identification, const RunResult& result) = 0;
+};
+
+/// A store in memory for one process (tests, benchmarks), keyed by every field of the
+/// identification case.
+class MemoryModelStore final : public ModelStore {
+ public:
+  std::string key(const Case& identification) override;
+  std::optional<RunResult> find(const Case& identification) override;
+  void put(const Case& identification, const RunResult& result) override;
+  int puts() const { return puts_; }
+  std::size_t size() const { return stored_.size(); }
+
+ private:
+  std::map<std::string, RunResult> stored_;
+  int puts_ = 0;
 };
 
 }  // namespace flutterlab::simulation

@@ -12,6 +12,7 @@
 #include "engine/analysis/run_case.hpp"
 #include "engine/core/types.hpp"
 #include "engine/simulation/aero_rom_run.hpp"
+#include "engine/simulation/model_store.hpp"
 #include "engine/simulation/presets.hpp"
 
 namespace flutterlab::simulation {
@@ -101,13 +102,16 @@ TEST(RomPaperMesh, IsogaiCaseAFlutterSpeedIndexWithinFivePerCentOfFullEuler) {
 }
 
 TEST(RomPaperMesh, ClosedLoopsFig4AndFig5HaveFullEulersOutcomeInFourOfFiveSeeds) {
+  MemoryModelStore models;  // one identification for the ten runs at the condition
+  RunControl control;
+  control.models = &models;
   for (const char* preset : {"fig4", "fig5"}) {
     int same = 0;
     for (long long seed = 1; seed <= 5; ++seed) {
       Case c = find_preset(preset)->value;
       c.controller.seed = seed;
       c.flow.aero_model = AeroModel::euler_rom;
-      const RunResult rom = analysis::run_case(c);
+      const RunResult rom = analysis::run_case(c, control);
       c.flow.aero_model = AeroModel::euler;
       const RunResult euler = analysis::run_case(c);
       const bool rs = rom.number("suppressed") == 1.0, es = euler.number("suppressed") == 1.0;

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <complex>
-#include <map>
 
 #include "engine/analysis/run_case.hpp"
 #include "engine/core/types.hpp"
@@ -24,31 +23,10 @@ Case section_64a006() {
   return c;
 }
 
-// A store in memory, keyed by the identification case's fields that matter (tests only).
-class MemoryStore final : public ModelStore {
- public:
-  std::string key(const Case& c) override {
-    return c.airfoil.name + "/" + c.mesh.preset + "/" + std::to_string(c.flow.mach) + "/" + std::to_string(c.flow.alpha_deg) +
-           "/" + std::to_string(c.structure.a_h) + "/" + std::to_string(c.rom.chords);
-  }
-  std::optional<RunResult> find(const Case& c) override {
-    ++finds;
-    auto it = stored.find(key(c));
-    if (it == stored.end()) return std::nullopt;
-    return it->second;
-  }
-  void put(const Case& c, const RunResult& r) override {
-    ++puts;
-    stored.emplace(key(c), r);
-  }
-  std::map<std::string, RunResult> stored;
-  int finds = 0, puts = 0;
-};
-
 class AeroRomCoarse : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    store_ = new MemoryStore;
+    store_ = new MemoryModelStore;
     RunControl control;
     control.models = store_;
     rom_ = new ObtainedRom(obtain_rom(section_64a006(), control));
@@ -57,16 +35,16 @@ class AeroRomCoarse : public ::testing::Test {
     delete rom_;
     delete store_;
   }
-  static MemoryStore* store_;
+  static MemoryModelStore* store_;
   static ObtainedRom* rom_;
 };
-MemoryStore* AeroRomCoarse::store_ = nullptr;
+MemoryModelStore* AeroRomCoarse::store_ = nullptr;
 ObtainedRom* AeroRomCoarse::rom_ = nullptr;
 
 TEST_F(AeroRomCoarse, IdentificationIsCheckedAgainstACombinedExcitation) {
   const rom::AeroRom& m = *rom_->model;
   EXPECT_FALSE(rom_->reused);
-  EXPECT_EQ(store_->puts, 1);
+  EXPECT_EQ(store_->puts(), 1);
   EXPECT_GE(m.order(), 8);
   EXPECT_LT(rom::largest_growth_rate(m), 0.0) << "the flow about the section at rest is stable";
   // At 0.5 deg the transonic flow is not quite linear: the check says how far (regression band of
@@ -142,7 +120,7 @@ TEST_F(AeroRomCoarse, FlutterPointAgreesWithFullEulerForSmallMotions) {
 }
 
 TEST_F(AeroRomCoarse, StoredModelGivesTheSameNumbersAsTheIdentifiedOne) {
-  const RunResult& stored = store_->stored.begin()->second;
+  const RunResult stored = *store_->find(rom_identification_case(section_64a006()));
   const rom::AeroRom again = rom_from_result(stored);
   EXPECT_TRUE(again.A == rom_->model->A);
   EXPECT_TRUE(again.B == rom_->model->B);
@@ -161,7 +139,7 @@ TEST_F(AeroRomCoarse, StoredModelGivesTheSameNumbersAsTheIdentifiedOne) {
   EXPECT_NE(store_->key(rom_identification_case(other)), store_->key(rom_identification_case(c)));
 }
 
-TEST_F(AeroRomCoarse, ClosedLoopAndResponseRunWithTheModelAndSayWhereItCameFrom) {
+TEST_F(AeroRomCoarse, ClosedLoopRunsWithTheModelAndSaysWhereItCameFrom) {
   Case c = find_preset("fig4")->value;
   c.mesh.preset = "coarse";
   c.flow.aero_model = AeroModel::euler_rom;
