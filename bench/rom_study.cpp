@@ -48,10 +48,13 @@ std::complex<double> harmonic(const simulation::TimeHistory& h, const std::vecto
 
 int main(int argc, char** argv) {
   std::string preset = "open_loop_64a006", mesh = "coarse", forced;
-  double check_deg = 1.0, forced_deg = 0.5, euler_initial = -1.0, euler_drop = -1.0;
+  const simulation::RomSpec defaults;  // the case document's defaults unless an option says otherwise
+  double tail_drop = defaults.tail_drop_orders;
+  double check_deg = defaults.validation_amplitude_deg, forced_deg = 0.5, euler_initial = -1.0, euler_drop = -1.0;
   int euler_steps = 0;
-  double mach = -1.0, chords = 40.0, tol = 1e-5, amplitude = 0.05, inner_drop = 3.0;
-  int steps_per_chord = 10, max_order = 40;
+  double mach = -1.0, chords = defaults.chords, tol = defaults.singular_value_tolerance,
+         amplitude = defaults.amplitude_deg, inner_drop = defaults.inner_drop_orders;
+  int steps_per_chord = defaults.steps_per_chord, max_order = defaults.max_order;
   bool flutter = false, euler_flutter = false, locked = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -66,6 +69,7 @@ int main(int argc, char** argv) {
     else if (a == "--amplitude-deg") amplitude = std::stod(next());
     else if (a == "--inner-drop") inner_drop = std::stod(next());
     else if (a == "--check-deg") check_deg = std::stod(next());
+    else if (a == "--tail-drop") tail_drop = std::stod(next());
     else if (a == "--forced-deg") forced_deg = std::stod(next());
     else if (a == "--euler-initial-deg") euler_initial = std::stod(next());
     else if (a == "--euler-steps") euler_steps = std::stoi(next());
@@ -89,6 +93,7 @@ int main(int argc, char** argv) {
   c.rom.amplitude_deg = amplitude;
   c.rom.inner_drop_orders = inner_drop;
   c.rom.validation_amplitude_deg = check_deg;
+  c.rom.tail_drop_orders = tail_drop;
   if (locked) c.structure.flap = simulation::FlapCondition::locked;
   std::printf("%s on the %s mesh, M %.3f, a_h %.3f, hinge c_beta %.3f\n", c.airfoil.name.c_str(), mesh.c_str(),
               c.flow.mach, c.structure.a_h, c.structure.c_beta);

@@ -327,8 +327,11 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
     out.iterations = s + 1;
     out.drop_orders = first > 0.0 && rms > 0.0 ? std::log10(first / rms) : 0.0;
     if (inner.drop_orders > 0.0 && s > 0 && out.drop_orders >= inner.drop_orders) break;
+    if (inner.residual_floor > 0.0 && s > 0 && rms <= inner.residual_floor) break;
   }
-  out.reached = !(inner.drop_orders > 0.0) || out.drop_orders >= inner.drop_orders;
+  out.first_residual = first;
+  out.reached = !(inner.drop_orders > 0.0) || out.drop_orders >= inner.drop_orders ||
+                (inner.residual_floor > 0.0 && first > 0.0 && first / std::pow(10.0, out.drop_orders) <= inner.residual_floor);
   level.x_new = std::move(x_new);
   level.V_new = std::move(V_new);
   level.pose = pose;

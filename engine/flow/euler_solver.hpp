@@ -115,12 +115,14 @@ using SubiterationCallback = std::function<SectionPose(const SubiterationInfo&)>
 struct InnerIterations {
   int max_iterations = 30;
   double drop_orders = 0.0;
+  double residual_floor = 0.0;  // > 0: also stop once the RMS density residual is at or below this
 };
 /// How far a dual-time step's inner iterations went.
 struct InnerConvergence {
   int iterations = 0;
   double drop_orders = 0.0;  // log10(first / last) of the RMS density residual (last: at the last iteration's start)
-  bool reached = false;      // drop_orders >= the target (always true without one)
+  bool reached = false;      // drop_orders >= the target or the residual at the floor (always true without one)
+  double first_residual = 0.0;  // RMS density residual at the first iteration's start
 };
 
 /// A flow to start from: the state, the pose it is on and the far-field states of its steady

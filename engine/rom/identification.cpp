@@ -48,9 +48,13 @@ AeroRom identify(flow::EulerSolver& solver, const IdentificationOptions& o, cons
   rom.steady_loads = y_steady;
 
   // One run of prescribed positions u(n), n = 1 .. levels: the load perturbations at every level.
+  // Each step iterates until its residual fell inner.drop_orders, or to tail_drop_orders below the
+  // largest first residual of the run so far (the pulse's step): the steps of the decaying tail,
+  // whose changes are small, stop once their residual is that small in absolute terms.
   int run_index = 0;
   auto run = [&](const auto& u_at) {
     solver.restore(start);
+    double largest_first = 0.0;
     Eigen::MatrixXd y(3, levels + 1);
     y.col(0).setZero();
     for (long n = 1; n <= levels; ++n) {
@@ -58,9 +62,12 @@ AeroRom identify(flow::EulerSolver& solver, const IdentificationOptions& o, cons
       const Eigen::Vector3d u = u_at(n);
       const mesh::SectionPose target = pose_of(u);
       // At rest the flow is the steady one: one iteration keeps it.
-      const flow::InnerIterations inner = u.isZero(0.0) && n <= rest_levels ? flow::InnerIterations{1, 0.0} : o.inner;
+      flow::InnerIterations inner = u.isZero(0.0) && n <= rest_levels ? flow::InnerIterations{1, 0.0} : o.inner;
+      if (o.tail_drop_orders > 0.0 && largest_first > 0.0)
+        inner.residual_floor = largest_first * std::pow(10.0, -o.tail_drop_orders);
       const flow::InnerConvergence c =
           solver.step_dual_time(o.dt, inner, [&](const flow::SubiterationInfo&) { return target; });
+      if (n > rest_levels) largest_first = std::max(largest_first, c.first_residual);
       rom.flow_steps += 1;
       rom.inner_iterations += c.iterations;
       y.col(n) = loads_vector(solver.loads()) - y_steady;

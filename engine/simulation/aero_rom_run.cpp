@@ -131,6 +131,7 @@ RunResult run_aero_rom(const Case& c, const RunControl& control) {
   o.dt = 1.0 / (c.flow.mach * s.steps_per_chord);
   o.n_markov = static_cast<int>(std::lround(s.chords * s.steps_per_chord));
   o.inner = {s.inner_max, s.inner_drop_orders};
+  o.tail_drop_orders = s.tail_drop_orders;
   o.with_flap = hinge_x_over_c(c) < 1.0;
   o.era.max_order = s.max_order;
   o.era.relative_tolerance = s.singular_value_tolerance;

@@ -402,6 +402,10 @@ std::vector<FieldSpec> make_case_fields() {
                      "Identification: each step's pseudo-time iterations until the residual fell this much."));
   f.push_back(number("rom.inner_max", &Case::rom, &RomSpec::inner_max, "iterations", between(1, 500),
                      "Identification: the cap of each step's pseudo-time iterations."));
+  f.push_back(number("rom.tail_drop_orders", &Case::rom, &RomSpec::tail_drop_orders, "orders", between(0, 12),
+                     "Identification: a step also stops once its residual is this many orders below the largest first "
+                     "residual of its run (the pulse's step), so the small changes of the decaying tail cost few "
+                     "iterations; 0: every step to rom.inner_drop_orders of its own."));
   f.push_back(number("rom.max_order", &Case::rom, &RomSpec::max_order, "states", between(1, 200),
                      "The model's most states (ERA order; lowered while the model is unstable)."));
   f.push_back(number("rom.singular_value_tolerance", &Case::rom, &RomSpec::singular_value_tolerance, "",
