@@ -144,3 +144,11 @@ if(FLUTTERLAB_NODE)
            COMMAND ${FLUTTERLAB_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/writes_pvd.mjs $<TARGET_FILE:flutterlab> ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(cli.writes_pvd PROPERTIES LABELS unit TIMEOUT 300)
 endif()
+
+# The same output to the bit (issue 20): a fixed set of runs, scaling requests and refused inputs
+# against the canonical answers recorded under tests/golden/ (golden.py says how they were recorded
+# and what is left out). Label golden and regression; in the default suite.
+add_test(NAME golden.ResultsUnchangedRegression
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py check $<TARGET_FILE:flutterlab>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+set_tests_properties(golden.ResultsUnchangedRegression PROPERTIES LABELS "golden;regression" TIMEOUT 600)
