@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <utility>
 
+#include "engine/core/number_text.hpp"
 #include "engine/geometry/airfoil.hpp"
 #include "engine/simulation/case_mesh.hpp"
 #include "engine/structure/typical_section.hpp"
@@ -72,12 +72,6 @@ std::vector<std::string> words_list(const Words<E>& words) {
   return out;
 }
 
-std::string format_number(double x) {
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
-}
 
 // --- builders: one line per field in the table below ---------------------------------------------
 struct Range {
@@ -422,7 +416,7 @@ void check_mass_matrix(const Case& c, const std::vector<InputError>& field_error
     const std::string m =
         "the mass matrix [M] of Eq. (3) is not positive definite: its plunge-pitch block needs r_alpha^2 > "
         "x_alpha^2 (the centre of mass within the radius of gyration about the elastic axis), got x_alpha " +
-        format_number(s.x_alpha) + ", r_alpha " + format_number(s.r_alpha);
+        general_text(s.x_alpha, 10) + ", r_alpha " + general_text(s.r_alpha, 10);
     errors.push_back({"structure.x_alpha", m});
     errors.push_back({"structure.r_alpha", m});
   } else if (!d.whole) {
@@ -430,8 +424,8 @@ void check_mass_matrix(const Case& c, const std::vector<InputError>& field_error
         "the mass matrix [M] of Eq. (3) is not positive definite: with its flap terms M13 = x_beta, "
         "M23 = r_beta^2 + x_beta (c_beta - a_h) and M33 = r_beta^2, det [M] must be > 0 (the flap's inertia "
         "about its hinge large enough for its static moment), got " +
-        format_number(d.determinant) + " (x_beta " + format_number(s.x_beta) + ", r_beta " +
-        format_number(s.r_beta) + ", c_beta " + format_number(s.c_beta) + ", a_h " + format_number(s.a_h) + ")";
+        general_text(d.determinant, 10) + " (x_beta " + general_text(s.x_beta, 10) + ", r_beta " +
+        general_text(s.r_beta, 10) + ", c_beta " + general_text(s.c_beta, 10) + ", a_h " + general_text(s.a_h, 10) + ")";
     for (const char* f : {"structure.x_beta", "structure.r_beta", "structure.c_beta", "structure.a_h"})
       errors.push_back({f, m});
   }
@@ -443,12 +437,12 @@ std::string FieldSpec::check(const FieldValue& value) const {
   auto check_number = [&](double x) -> std::string {
     if (!std::isfinite(x)) return "must be a finite number";
     if (minimum && (exclusive_minimum ? !(x > *minimum) : !(x >= *minimum)))
-      return std::string("must be ") + (exclusive_minimum ? "> " : ">= ") + format_number(*minimum) +
-             (maximum ? std::string(" and ") + (exclusive_maximum ? "< " : "<= ") + format_number(*maximum) : "") +
-             ", got " + format_number(x);
+      return std::string("must be ") + (exclusive_minimum ? "> " : ">= ") + general_text(*minimum, 10) +
+             (maximum ? std::string(" and ") + (exclusive_maximum ? "< " : "<= ") + general_text(*maximum, 10) : "") +
+             ", got " + general_text(x, 10);
     if (maximum && (exclusive_maximum ? !(x < *maximum) : !(x <= *maximum)))
-      return std::string("must be ") + (exclusive_maximum ? "< " : "<= ") + format_number(*maximum) + ", got " +
-             format_number(x);
+      return std::string("must be ") + (exclusive_maximum ? "< " : "<= ") + general_text(*maximum, 10) + ", got " +
+             general_text(x, 10);
     return {};
   };
   switch (type) {

@@ -15,6 +15,7 @@
 #include "server/cli/commands.hpp"
 #include "server/http/json_client.hpp"
 #include "server/json/full_scale_json.hpp"
+#include "engine/core/number_text.hpp"
 #include "server/json/json_text.hpp"
 #include "server/json/result_json.hpp"
 
@@ -40,11 +41,6 @@ json parse_value(const std::string& text) {
   return v.is_discarded() ? json(text) : v;
 }
 
-std::string g(double x, int digits = 4) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-  return buf;
-}
 
 double num(const json& j, std::initializer_list<const char*> path) {
   const json* at = &j;
@@ -57,41 +53,41 @@ double num(const json& j, std::initializer_list<const char*> path) {
 
 void print_summary(const json& a) {
   const json& run = a["run"];
-  std::cout << a.value("kind", "") << " run (" << run.value("airfoil", "") << ", M " << g(run["mach"].get<double>())
-            << ", Ubar " << g(run["ubar"].get<double>()) << ", mu " << g(run["mass_ratio"].get<double>())
-            << ") at full scale: chord " << g(num(a, {"conditions", "chord", "ft"})) << " ft, V "
-            << g(num(a, {"conditions", "speed", "ft_s"})) << " ft/s, density "
-            << g(num(a, {"conditions", "density", "kg_m3"})) << " kg/m^3 (" << a.value("condition_source", "") << ")\n";
+  std::cout << a.value("kind", "") << " run (" << run.value("airfoil", "") << ", M " << general_text(run["mach"].get<double>())
+            << ", Ubar " << general_text(run["ubar"].get<double>()) << ", mu " << general_text(run["mass_ratio"].get<double>())
+            << ") at full scale: chord " << general_text(num(a, {"conditions", "chord", "ft"})) << " ft, V "
+            << general_text(num(a, {"conditions", "speed", "ft_s"})) << " ft/s, density "
+            << general_text(num(a, {"conditions", "density", "kg_m3"})) << " kg/m^3 (" << a.value("condition_source", "") << ")\n";
   const json& f = a["frequencies"];
-  std::cout << "  frequencies      pitch " << g(f["pitch_hz"].get<double>()) << " Hz, plunge "
-            << g(f["plunge_hz"].get<double>()) << " Hz, flap " << g(f["flap_hz"].get<double>()) << " Hz";
-  if (f.contains("flutter_hz")) std::cout << ", flutter " << g(f["flutter_hz"].get<double>()) << " Hz";
-  if (f.contains("response_hz")) std::cout << ", response " << g(f["response_hz"].get<double>()) << " Hz";
+  std::cout << "  frequencies      pitch " << general_text(f["pitch_hz"].get<double>()) << " Hz, plunge "
+            << general_text(f["plunge_hz"].get<double>()) << " Hz, flap " << general_text(f["flap_hz"].get<double>()) << " Hz";
+  if (f.contains("flutter_hz")) std::cout << ", flutter " << general_text(f["flutter_hz"].get<double>()) << " Hz";
+  if (f.contains("response_hz")) std::cout << ", response " << general_text(f["response_hz"].get<double>()) << " Hz";
   std::cout << "\n";
   const json& p = a["peaks"];
   auto peak = [&](const char* label, const char* si, const char* us, const char* si_unit, const char* us_unit) {
     if (!p.contains(si) || p[si].is_null()) return;
-    std::cout << "  " << label << g(p[si]["value"].get<double>()) << " " << si_unit;
-    if (us && p.contains(us)) std::cout << " (" << g(p[us]["value"].get<double>()) << " " << us_unit << ")";
-    std::cout << " at " << g(p[si]["t_s"].get<double>()) << " s (tbar " << g(p[si]["tbar"].get<double>()) << ")\n";
+    std::cout << "  " << label << general_text(p[si]["value"].get<double>()) << " " << si_unit;
+    if (us && p.contains(us)) std::cout << " (" << general_text(p[us]["value"].get<double>()) << " " << us_unit << ")";
+    std::cout << " at " << general_text(p[si]["t_s"].get<double>()) << " s (tbar " << general_text(p[si]["tbar"].get<double>()) << ")\n";
   };
   peak("peak hinge moment ", "hinge_moment_n_m_per_m", "hinge_moment_lbf_ft_per_ft", "N m/m", "lbf ft/ft");
   peak("peak power        ", "power_w_per_m", "power_hp_per_ft", "W/m", "hp/ft");
   peak("peak flap rate    ", "flap_rate_deg_s", nullptr, "deg/s", "");
   if (a["average_power"].is_object())
-    std::cout << "  average power     " << g(a["average_power"]["w_per_m"].get<double>()) << " W/m ("
-              << g(a["average_power"]["hp_per_ft"].get<double>()) << " hp/ft) over tbar "
-              << (a["window_tbar"].is_array() ? g(a["window_tbar"][0].get<double>()) + "-" + g(a["window_tbar"][1].get<double>())
+    std::cout << "  average power     " << general_text(a["average_power"]["w_per_m"].get<double>()) << " W/m ("
+              << general_text(a["average_power"]["hp_per_ft"].get<double>()) << " hp/ft) over tbar "
+              << (a["window_tbar"].is_array() ? general_text(a["window_tbar"][0].get<double>()) + "-" + general_text(a["window_tbar"][1].get<double>())
                                               : std::string("?"))
               << " (" << a.value("window_source", "") << ")\n";
   if (a.contains("power_at_tbar"))
-    std::cout << "  power at tbar " << g(a["power_at_tbar"]["tbar"].get<double>()) << "  "
-              << g(a["power_at_tbar"]["hp_per_ft"].get<double>()) << " hp/ft\n";
+    std::cout << "  power at tbar " << general_text(a["power_at_tbar"]["tbar"].get<double>()) << "  "
+              << general_text(a["power_at_tbar"]["hp_per_ft"].get<double>()) << " hp/ft\n";
   const json& t = a["actuator"]["tracking"];
   if (t.contains("tracks_within_one_sample"))
     std::cout << "  actuator          " << (t["tracks_within_one_sample"].get<bool>() ? "tracks" : "does not track")
-              << " the command within one sample (needs " << g(t.value("required_rate_deg_per_tbar", NAN))
-              << " deg/tbar, has " << g(t.value("available_rate_deg_per_tbar", NAN)) << ")\n";
+              << " the command within one sample (needs " << general_text(t.value("required_rate_deg_per_tbar", NAN))
+              << " deg/tbar, has " << general_text(t.value("available_rate_deg_per_tbar", NAN)) << ")\n";
   for (const json& n : a["notes"]) std::cout << "  note: " << n.get<std::string>() << "\n";
 }
 

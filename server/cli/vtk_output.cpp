@@ -1,14 +1,9 @@
 #include "server/cli/vtk_output.hpp"
 
-#include <charconv>
+#include "engine/core/number_text.hpp"
 
 namespace flutterlab::cli {
 namespace {
-void append(std::string& out, double x) {
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  out.append(buf, ec == std::errc() ? end : buf);
-}
 
 /// The nodes of the closed grid, ring by ring, with the first column repeated at the end of each.
 template <class Visit>
@@ -23,15 +18,15 @@ std::size_t grid_points(const simulation::FlowField& f) { return static_cast<std
 void append_points(std::string& out, const simulation::FlowField& f, const std::vector<double>& a,
                    const std::vector<double>& b) {
   for_each_grid_node(f, [&](std::size_t k) {
-    append(out, a[k]);
+    append_shortest(out, a[k]);
     out += ' ';
-    append(out, b[k]);
+    append_shortest(out, b[k]);
     out += " 0\n";
   });
 }
 void append_scalars(std::string& out, const simulation::FlowField& f, const std::vector<double>& v) {
   for_each_grid_node(f, [&](std::size_t k) {
-    append(out, v[k]);
+    append_shortest(out, v[k]);
     out += '\n';
   });
 }
@@ -86,7 +81,7 @@ std::string pvd_collection(const std::vector<std::pair<double, std::string>>& st
                     "  <Collection>\n";
   for (const auto& [t, file] : steps) {
     out += "    <DataSet timestep=\"";
-    append(out, t);
+    append_shortest(out, t);
     out += "\" group=\"\" part=\"0\" file=\"" + file + "\"/>\n";
   }
   out += "  </Collection>\n</VTKFile>\n";

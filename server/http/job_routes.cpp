@@ -14,6 +14,7 @@
 #include "server/http/problem.hpp"
 #include "server/http/routes.hpp"
 #include "server/json/case_json.hpp"
+#include "server/json/csv.hpp"
 #include "server/json/full_scale_json.hpp"
 #include "server/json/json_text.hpp"
 
@@ -43,45 +44,36 @@ bool valid_label(const std::string& l) {
   return true;
 }
 
-/// The result's histories (or the table named by ?table=) as CSV; empty when there is none.
+/// The result's histories (or the table named by ?table=) as CSV; empty when there is none. A cell
+/// is the stored JSON number as nlohmann writes it ("1.0"), an empty cell for null.
 std::string result_csv(const json& result, const std::string& table) {
-  std::string out;
-  auto number = [&](const json& v) {
+  auto number = [](std::string& out, const json& v) {
     if (v.is_number()) out += v.dump();
   };
   if (!table.empty()) {
     if (!result.contains("tables") || !result["tables"].contains(table)) return "";
     const json& t = result["tables"][table];
-    const json& cols = t["columns"];
-    for (std::size_t k = 0; k < cols.size(); ++k) out += (k ? "," : "") + cols[k].get<std::string>();
-    out += '\n';
-    for (const json& row : t["rows"]) {
-      for (std::size_t k = 0; k < row.size(); ++k) {
-        if (k) out += ',';
-        number(row[k]);
-      }
-      out += '\n';
-    }
-    return out;
+    const json& rows = t["rows"];
+    return server::csv_text(
+        t["columns"].get<std::vector<std::string>>(), rows.size(), [&](std::size_t i) { return rows[i].size(); },
+        [&](std::string& out, std::size_t i, std::size_t k) { number(out, rows[i][k]); });
   }
   if (!result.contains("history") || !result["history"].is_object()) return "";
   const json& h = result["history"];
   std::vector<std::string> names;
   for (const auto& [name, column] : simulation::TimeHistory{}.columns()) names.emplace_back(name);
+  std::vector<const json*> columns;
+  const json empty = json::array();
   std::size_t n = 0;
-  for (const std::string& name : names)
-    if (h.contains(name)) n = std::max(n, h[name].size());
-  for (std::size_t k = 0; k < names.size(); ++k) out += (k ? "," : "") + names[k];
-  out += '\n';
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      if (k) out += ',';
-      const json& col = h.contains(names[k]) ? h[names[k]] : json::array();
-      if (i < col.size()) number(col[i]);
-    }
-    out += '\n';
+  for (const std::string& name : names) {
+    columns.push_back(h.contains(name) ? &h[name] : &empty);
+    n = std::max(n, columns.back()->size());
   }
-  return out;
+  return server::csv_text(
+      names, n, [&](std::size_t) { return names.size(); },
+      [&](std::string& out, std::size_t i, std::size_t k) {
+        if (i < columns[k]->size()) number(out, (*columns[k])[i]);
+      });
 }
 
 bool wants_csv(const httplib::Request& req) {

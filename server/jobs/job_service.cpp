@@ -8,16 +8,9 @@
 #include "server/jobs/case_hash.hpp"
 #include "server/jobs/result_files.hpp"
 #include "server/json/case_json.hpp"
+#include "engine/core/number_text.hpp"
 
 namespace flutterlab::jobs {
-
-namespace {
-std::string format_number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", x);
-  return buf;
-}
-}  // namespace
 
 void check_limits(const simulation::Case& c, const ServiceLimits& limits) {
   std::vector<InputError> errors;
@@ -25,8 +18,8 @@ void check_limits(const simulation::Case& c, const ServiceLimits& limits) {
     errors.push_back({"mesh.ni", "mesh of " + std::to_string(nodes) + " nodes (ni x nj) exceeds this server's limit of " +
                                      std::to_string(limits.max_mesh_nodes)});
   if (c.timeline.tbar_end > limits.max_tbar_end)
-    errors.push_back({"timeline.tbar_end", "simulated time " + format_number(c.timeline.tbar_end) +
-                                               " exceeds this server's limit of " + format_number(limits.max_tbar_end)});
+    errors.push_back({"timeline.tbar_end", "simulated time " + general_text(c.timeline.tbar_end) +
+                                               " exceeds this server's limit of " + general_text(limits.max_tbar_end)});
   if (!errors.empty()) throw InvalidInput(std::move(errors));
   // The whole job: a case of modest mesh and time can still ask for hours (a map of many seeds).
   const analysis::WorkEstimate w = analysis::estimate_work(c);
@@ -38,12 +31,12 @@ void check_limits(const simulation::Case& c, const ServiceLimits& limits) {
     throw InvalidInput(std::move(errors));
   };
   if (w.node_updates > limits.max_node_updates)
-    refuse("this job would take up to " + format_number(w.node_updates) + " node updates (" +
-           format_number(w.runs) + " runs on " + format_number(w.mesh_nodes) + " nodes), past this server's budget of " +
-           format_number(limits.max_node_updates));
+    refuse("this job would take up to " + general_text(w.node_updates) + " node updates (" +
+           general_text(w.runs) + " runs on " + general_text(w.mesh_nodes) + " nodes), past this server's budget of " +
+           general_text(limits.max_node_updates));
   if (w.time_steps > limits.max_time_steps)
-    refuse("this job would take up to " + format_number(w.time_steps) + " time steps (" + format_number(w.runs) +
-           " runs), past this server's budget of " + format_number(limits.max_time_steps));
+    refuse("this job would take up to " + general_text(w.time_steps) + " time steps (" + general_text(w.runs) +
+           " runs), past this server's budget of " + general_text(limits.max_time_steps));
 }
 
 JobService::JobService(store::JobStore& store, Executor& executor, JobEvents& events, std::filesystem::path data_dir,

@@ -5,6 +5,7 @@
 
 #include "engine/core/errors.hpp"
 #include "server/json/case_json.hpp"
+#include "engine/core/number_text.hpp"
 #include "server/json/scaling_json.hpp"
 
 namespace flutterlab::server {
@@ -36,14 +37,9 @@ json paper_condition() {
   return {{"chord_ft", 10.0}, {"speed_of_sound_ft_s", 1100.0}, {"density_slug_ft3", 0.0023769}, {"span_ft", 1.0}};
 }
 
-std::string text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", x);
-  return buf;
-}
 
 std::string window_text(const json& w) {
-  return w.is_array() && w.size() == 2 ? text(w[0].get<double>()) + "-" + text(w[1].get<double>()) : std::string("(none)");
+  return w.is_array() && w.size() == 2 ? general_text(w[0].get<double>()) + "-" + general_text(w[1].get<double>()) : std::string("(none)");
 }
 
 /// The case is the paper's Fig. 4 case (the preset fig4), whatever its aerodynamic model.
@@ -76,8 +72,8 @@ json request_with_result(const json& result, json request, bool actuator) {
     json& fs = request["full_scale"];
     if (fs.contains("mach") && fs["mach"].is_number() && std::abs(fs["mach"].get<double>() - run_mach) > 1e-9)
       throw InvalidInput("full_scale.mach",
-                         "the run is at M " + text(run_mach) + "; a full-scale condition at M " +
-                             text(fs["mach"].get<double>()) +
+                         "the run is at M " + general_text(run_mach) + "; a full-scale condition at M " +
+                             general_text(fs["mach"].get<double>()) +
                              " is not similar to it: the loads, the shock and the flutter speed change with Mach, "
                              "so its hinge moment and power would be wrong. Leave full_scale.mach out to take the "
                              "run's, or run the case at that Mach number");
@@ -231,9 +227,9 @@ json full_scale_answer(const json& result, const json& request) {
     const double pav = answer["average_power"].is_object() ? answer["average_power"]["hp_per_ft"].get<double>() : NAN;
     answer["paper"] = {{"power_at_tbar_21_hp_per_ft", 0.20}, {"average_power_hp_per_ft", 0.164},
                        {"window_tbar", {16.6, 28.0}}, {"source", "Friedmann, Guillot and Presente (1997), Fig. 4 (Euler)"}};
-    answer["notes"].push_back("the paper's Fig. 4 case: P at tbar 21 is " + text(p21) + " hp/ft here against the paper's 0.20 (" +
-                              text(100.0 * (p21 / 0.20 - 1.0)) + " %); the average over the window is " + text(pav) +
-                              " hp/ft against 0.164 (" + text(100.0 * (pav / 0.164 - 1.0)) +
+    answer["notes"].push_back("the paper's Fig. 4 case: P at tbar 21 is " + general_text(p21) + " hp/ft here against the paper's 0.20 (" +
+                              general_text(100.0 * (p21 / 0.20 - 1.0)) + " %); the average over the window is " + general_text(pav) +
+                              " hp/ft against 0.164 (" + general_text(100.0 * (pav / 0.164 - 1.0)) +
                               " %), this run's window being tbar " + window_text(answer["window_tbar"]) + " against the paper's 16.6-28 (" +
                               std::string(c["flow"]["aero_model"] == "euler" ? "Euler as in the paper"
                                                                             : "this run's aerodynamics are not the paper's Euler") + ")");

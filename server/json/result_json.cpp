@@ -1,7 +1,5 @@
 #include "server/json/result_json.hpp"
 
-#include <charconv>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -9,6 +7,8 @@
 #include "engine/core/version.hpp"
 #include "engine/simulation/case_fields.hpp"
 #include "server/json/case_json.hpp"
+#include "server/json/csv.hpp"
+#include "engine/core/number_text.hpp"
 
 namespace flutterlab::server {
 using nlohmann::json;
@@ -95,9 +95,7 @@ json rounded_column(const std::vector<double>& xs) {
       a.push_back(nullptr);
       continue;
     }
-    char buf[32];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 6);
-    a.push_back(ec == std::errc() ? std::strtod(std::string(buf, end).c_str(), nullptr) : x);
+    a.push_back(round_significant(x, 6));
   }
   return a;
 }
@@ -109,10 +107,7 @@ json snapshot_json(const simulation::FieldSnapshot& s) {
 }
 
 void append_number(std::string& out, double x) {
-  if (!std::isfinite(x)) return;  // empty cell
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  if (ec == std::errc()) out.append(buf, end);
+  if (std::isfinite(x)) append_shortest(out, x);  // else an empty cell
 }
 }  // namespace
 
@@ -206,37 +201,19 @@ simulation::RunResult result_from_json(const json& doc) {
 
 std::string history_to_csv(const simulation::TimeHistory& h) {
   const auto cols = h.columns();
-  std::string out;
-  for (std::size_t k = 0; k < cols.size(); ++k) {
-    if (k) out += ',';
-    out += cols[k].first;
-  }
-  out += '\n';
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    for (std::size_t k = 0; k < cols.size(); ++k) {
-      if (k) out += ',';
-      if (i < cols[k].second->size()) append_number(out, (*cols[k].second)[i]);
-    }
-    out += '\n';
-  }
-  return out;
+  std::vector<std::string> names;
+  for (const auto& [name, column] : cols) names.emplace_back(name);
+  return csv_text(
+      names, h.size(), [&](std::size_t) { return cols.size(); },
+      [&](std::string& out, std::size_t i, std::size_t k) {
+        if (i < cols[k].second->size()) append_number(out, (*cols[k].second)[i]);
+      });
 }
 
 std::string table_to_csv(const simulation::ResultTable& t) {
-  std::string out;
-  for (std::size_t k = 0; k < t.columns.size(); ++k) {
-    if (k) out += ',';
-    out += t.columns[k];
-  }
-  out += '\n';
-  for (const auto& row : t.rows) {
-    for (std::size_t k = 0; k < row.size(); ++k) {
-      if (k) out += ',';
-      append_number(out, row[k]);
-    }
-    out += '\n';
-  }
-  return out;
+  return csv_text(
+      t.columns, t.rows.size(), [&](std::size_t i) { return t.rows[i].size(); },
+      [&](std::string& out, std::size_t i, std::size_t k) { append_number(out, t.rows[i][k]); });
 }
 
 json input_error_json(const InvalidInput& e, int status) {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "engine/core/errors.hpp"
+#include "engine/core/number_text.hpp"
 #include "scaling/actuator_sizing.hpp"
 #include "scaling/atmosphere.hpp"
 #include "scaling/hinge_power.hpp"
@@ -35,13 +36,6 @@ constexpr sc::Dimensions length_dims{0, 1, 0}, frequency_dims{0, 0, -1}, velocit
     force_dims{1, 1, -2}, pressure_dims{1, -1, -2}, viscosity_dims{1, -1, -1};
 
 enum class Sign { any, positive, nonnegative };
-
-std::string number_text(double x) {
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
-}
 
 json number_or_null(opt x) { return x && std::isfinite(*x) ? json(*x) : json(nullptr); }
 
@@ -292,11 +286,11 @@ class Fields {
       return std::nullopt;
     }
     if (sign == Sign::positive && !(x > 0.0)) {
-      error(key, "must be > 0, got " + number_text(x));
+      error(key, "must be > 0, got " + general_text(x, 10));
       return std::nullopt;
     }
     if (sign == Sign::nonnegative && x < 0.0) {
-      error(key, "must be >= 0, got " + number_text(x));
+      error(key, "must be >= 0, got " + general_text(x, 10));
       return std::nullopt;
     }
     return x;
@@ -379,7 +373,7 @@ sc::WingDescription read_wing(Fields& f, WingKeys keys) {
   w.reynolds = f.number("reynolds", Sign::positive);
   w.gamma = f.number("gamma", Sign::positive);
   if (w.gamma && !(*w.gamma > 1.0 && *w.gamma <= 5.0 / 3.0 + 1e-9))
-    f.error("gamma", "must be in (1, 5/3], got " + number_text(*w.gamma));
+    f.error("gamma", "must be in (1, 5/3], got " + general_text(*w.gamma, 10));
   w.mass_per_span_kg_m = f.quantity("mass_per_span", mass_per_span_dims);
   w.mass_ratio = f.number("mass_ratio", Sign::positive);
   w.static_moment_per_span_kg = f.quantity("static_moment_per_span", mass_dims, Sign::any);
@@ -394,7 +388,7 @@ sc::WingDescription read_wing(Fields& f, WingKeys keys) {
   w.c_beta = f.number("c_beta");
   if (w.c_beta && !(*w.c_beta > -1.0 && *w.c_beta < 1.0))
     f.error("c_beta",
-            "must be inside the chord, in (-1, 1) semichords from midchord, got " + number_text(*w.c_beta));
+            "must be inside the chord, in (-1, 1) semichords from midchord, got " + general_text(*w.c_beta, 10));
   w.plunge_frequency_rad_s = f.quantity("plunge_frequency", frequency_dims);
   w.plunge_stiffness_per_span_n_m2 = f.quantity("plunge_stiffness_per_span", pressure_dims);
   w.pitch_stiffness_per_span_n = f.quantity("pitch_stiffness_per_span", force_dims);

@@ -1,0 +1,27 @@
+#include "engine/core/number_text.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+
+namespace flutterlab {
+
+std::string general_text(double x, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
+}
+
+void append_shortest(std::string& out, double x) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  if (ec == std::errc()) out.append(buf, end);
+}
+
+double round_significant(double x, int digits) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, digits);
+  return ec == std::errc() ? std::strtod(std::string(buf, end).c_str(), nullptr) : x;
+}
+
+}  // namespace flutterlab
