@@ -55,6 +55,7 @@ set(FLUTTERLAB_ENGINE_VERSION "${PROJECT_VERSION}+${FLUTTERLAB_GIT_SHA}")
 enable_testing()
 include(GoogleTest)
 
+add_subdirectory(equations)
 add_subdirectory(engine)
 add_subdirectory(scaling)
 add_subdirectory(server)

@@ -27,7 +27,7 @@ flutterlab_engine_library(linear_aero DEPS flutterlab_structure)
 flutterlab_engine_library(control     DEPS flutterlab_core)
 flutterlab_engine_library(simulation  DEPS flutterlab_flow flutterlab_structure flutterlab_linear_aero
                                            flutterlab_control)
-flutterlab_engine_library(analysis    DEPS flutterlab_simulation)
+flutterlab_engine_library(analysis    DEPS flutterlab_simulation flutterlab_equations)
 
 # Everything the server and the tests need of the engine.
 add_library(flutterlab_engine INTERFACE)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "equations/hinge_power.hpp"
 #include "scaling/scaling_error.hpp"
 #include "scaling/units.hpp"
 
@@ -25,8 +26,7 @@ DimensionalScales compute_dimensional_scales(const FlightCondition& c) {
 NondimensionalScales compute_nondimensional_scales(double ubar, double mass_ratio) {
   require_positive("ubar", ubar);
   require_positive("mass_ratio", mass_ratio);
-  const double h = 2.0 / pi * ubar * ubar / mass_ratio;
-  return {h, h / (2.0 * pi)};
+  return {equations::hinge_moment_bar_per_ch(ubar, mass_ratio), equations::power_nondimensional(1.0, 1.0, ubar, mass_ratio)};
 }
 
 double average_power_coefficient(const std::vector<double>& t, const std::vector<double>& p, double t1,
@@ -45,25 +45,7 @@ double average_power_coefficient(const std::vector<double>& t, const std::vector
     throw ScalingInputError(t1 < t.front() ? "tbar_1" : "tbar_2", "lies outside the history (tbar " +
                                                                       std::to_string(t.front()) + " to " +
                                                                       std::to_string(t.back()) + ")");
-  auto value = [&](std::size_t i) { return positive_only ? std::max(p[i], 0.0) : p[i]; };
-  auto at = [&](double x) {  // linear interpolation
-    const std::size_t j =
-        std::min<std::size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin(), t.size() - 1);
-    const std::size_t i = j - 1;
-    const double f = (x - t[i]) / (t[j] - t[i]);
-    return (1.0 - f) * value(i) + f * value(j);
-  };
-  // Trapezoids between t1, the samples strictly inside, and t2. (Clipping at zero is applied per
-  // sample, which is exact in the limit of fine sampling.)
-  double integral = 0.0, x_prev = t1, y_prev = at(t1);
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (t[i] <= t1 || t[i] >= t2) continue;
-    integral += 0.5 * (y_prev + value(i)) * (t[i] - x_prev);
-    x_prev = t[i];
-    y_prev = value(i);
-  }
-  integral += 0.5 * (y_prev + at(t2)) * (t2 - x_prev);
-  return integral / (t2 - t1);
+  return equations::time_average(t, p, t1, t2, positive_only);
 }
 
 FlightCondition scale_to_model(const FlightCondition& w, double length_ratio, double velocity_ratio,

@@ -30,17 +30,19 @@ struct DimensionalScales {
 
 DimensionalScales compute_dimensional_scales(const FlightCondition& c);
 
-/// The nondimensional Hbar per unit Ch and Pbar per unit power coefficient (omega = omega_alpha).
+/// The nondimensional Hbar per unit Ch and Pbar per unit power coefficient (omega = omega_alpha;
+/// equations/hinge_power.hpp), after checking that Ubar and mu are positive.
 struct NondimensionalScales {
   double hinge_moment_bar_per_ch;          // (2 / pi) Ubar^2 / mu
   double power_bar_per_power_coefficient;  // (2 / pi) Ubar^2 / mu / (2 pi)
 };
 NondimensionalScales compute_nondimensional_scales(double ubar, double mass_ratio);
 
-/// Eq. (34)'s time average of a sampled power coefficient over [tbar1, tbar2] (trapezoidal, with
-/// the ends interpolated); positive_only averages max(P, 0) (the paper: "for some applications one
-/// would use only the positive part"). Throws ScalingInputError for unsorted or mismatched columns
-/// ("tbar", "power_coefficient") or an empty interval ("tbar_1", "tbar_2").
+/// Eq. (34)'s time average of a sampled power coefficient over [tbar1, tbar2]
+/// (equations::time_average after checking the columns); positive_only averages max(P, 0) (the
+/// paper: "for some applications one would use only the positive part"). Throws ScalingInputError
+/// for unsorted or mismatched columns ("tbar", "power_coefficient") or an empty interval ("tbar_1",
+/// "tbar_2").
 double average_power_coefficient(const std::vector<double>& tbar, const std::vector<double>& power,
                                  double tbar1, double tbar2, bool positive_only = false);
 

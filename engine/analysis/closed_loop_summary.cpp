@@ -7,6 +7,7 @@
 
 #include "engine/analysis/hinge_power.hpp"
 #include "engine/core/types.hpp"
+#include "equations/hinge_power.hpp"
 
 namespace flutterlab::analysis {
 
@@ -53,20 +54,20 @@ void add_closed_loop_summary(const simulation::Case& c, simulation::RunResult& r
   add_shock_excursion(c, r, t_from);
   const double ubar = c.speed.ubar, mu = c.structure.mu;
   if (half.found && half.t2 > half.t1) {
-    const double avg = time_average(h.tbar, h.power_coefficient, half.t1, half.t2);
+    const double avg = equations::time_average(h.tbar, h.power_coefficient, half.t1, half.t2);
     r.set("average_power_coefficient", avg);
-    r.set("average_power_nondimensional", (2.0 / pi) * (ubar * ubar / mu) * avg / (2.0 * pi));
+    r.set("average_power_nondimensional", equations::power_nondimensional(1.0, avg, ubar, mu));
   } else {
     r.set("average_power_coefficient", nan);
     r.set("average_power_nondimensional", nan);
   }
   const double t_p = c.timeline.power_at_tbar;
   if (t_p >= h.tbar.front() && t_p <= h.tbar.back()) {
-    const double pc = interpolate(h.tbar, h.power_coefficient, t_p);
-    const double ch = interpolate(h.tbar, h.ch, t_p);
+    const double pc = equations::interpolate(h.tbar, h.power_coefficient, t_p);
+    const double ch = equations::interpolate(h.tbar, h.ch, t_p);
     r.set("power_coefficient_at_tbar", pc);
-    r.set("hinge_moment_nondimensional_at_tbar", hinge_moment_nondimensional(ch, ubar, mu));
-    r.set("power_nondimensional_at_tbar", (2.0 / pi) * (ubar * ubar / mu) * pc / (2.0 * pi));
+    r.set("hinge_moment_nondimensional_at_tbar", equations::hinge_moment_nondimensional(ch, ubar, mu));
+    r.set("power_nondimensional_at_tbar", equations::power_nondimensional(1.0, pc, ubar, mu));
   }
   if (peak_alpha > 30.0)
     r.notes.push_back("the pitch response reached " + std::to_string(peak_alpha) +
