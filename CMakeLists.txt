@@ -22,7 +22,7 @@ find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 # Debian's cpp-httplib ships no CMake package; its pkg-config file carries the -D flags that every
-# translation unit including httplib.h must see (../shared/reference/stack-notes.md).
+# translation unit including httplib.h must see (docs/design.md 7).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 

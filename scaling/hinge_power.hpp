@@ -9,7 +9,7 @@
 //   (34)
 // with tbar = omega_alpha t / (2 pi), so d(beta)/dt = (omega_alpha / 2 pi) d(beta)/d(tbar) and
 // beta' / omega_alpha = d(beta)/d(tbar) / (2 pi). The simulation's "power coefficient" is
-// Ch d(beta)/d(tbar) (DESIGN.md section 5). The nondimensional values (taken with omega = omega_alpha)
+// Ch d(beta)/d(tbar) (docs/design.md 5). The nondimensional values (taken with omega = omega_alpha)
 // are the same for a model and its similar full-scale wing; the dimensional ones scale as
 // hinge moment per span n_M n_L n_T^-2 and power per span n_M n_L n_T^-3.
 // Check (paper): rho = 0.0023769 slug/ft^3, a = 1100 ft/s, c = 10 ft, M = 0.85, Ubar = 3:

@@ -1,5 +1,5 @@
 #pragma once
-// The summary figures of a closed-loop run, from its history (DESIGN.md 5; paper Eqs. 32-34):
+// The summary figures of a closed-loop run, from its history (docs/design.md 5; paper Eqs. 32-34):
 //   suppressed                 the pitch response to the perturbation fell to half its peak and
 //                              stayed there for at least one pitch period (1 tbar) before the end
 //                              (the half-decay interval was found)

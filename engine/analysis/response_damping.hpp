@@ -3,7 +3,7 @@
 // ratio of the mode that dominates the end of the record (matrix pencil over xi, alpha, beta), with
 // the fit's confidence and a log-decrement check on the pitch.
 //
-// Summary names (DESIGN.md section 5): growth_rate_per_tbar (ln of amplitude per tbar; > 0 grows),
+// Summary names (docs/design.md 5): growth_rate_per_tbar (ln of amplitude per tbar; > 0 grows),
 // frequency_ratio (omega / omega_alpha), damping_ratio (-sigma / |s|), damping_fit_confidence
 // (1 - relative residual of the fit, 0..1), log_decrement_growth_rate_per_tbar and
 // log_decrement_frequency_ratio (the check), unstable (growth_rate_per_tbar > 0).

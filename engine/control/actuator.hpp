@@ -1,6 +1,6 @@
 #pragma once
 // Flap actuator: first-order dynamics with a rate limit and a position limit (paper, "Implementation
-// of Adaptive Control Laws" and "Active Control Studies"; DESIGN.md 3.5).
+// of Adaptive Control Laws" and "Active Control Studies"; docs/design.md 3.5).
 //
 //   target = clamp(command, -position_limit, +position_limit)
 //   d(beta)/dt = clamp((target - beta) / time_constant, -rate_limit, +rate_limit)

@@ -2,7 +2,7 @@
 // Digital low-pass filters run as cascaded second-order sections, and the sine-Butterworth design
 // of the paper's sensor filter ("10-order sine-Butterworth filter", Active Control Studies).
 //
-// Sine Butterworth (Gomez, J. Business & Economic Statistics 19, 2001; ../shared/reference/control.md):
+// Sine Butterworth (Gomez, J. Business & Economic Statistics 19, 2001; docs/design.md 7):
 //   |H(e^{i w})|^2 = 1 / (1 + (sin(w/2) / sin(w_c/2))^(2N)),   w in rad per sample,
 // all-pole: H(z) = K / D(z^-1). Poles: for k = 0..N-1, w_k = exp(i pi (2k+1) / N), solve
 //   z^2 - (2 - 4 sin^2(w_c/2) w_k) z + 1 = 0

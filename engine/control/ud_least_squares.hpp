@@ -1,7 +1,7 @@
 #pragma once
 // Recursive least squares with a forgetting factor in Bierman's U-D factorised form (the paper's
 // Eq. 21, "BUD"; G. J. Bierman, Factorization Methods for Discrete Sequential Estimation, 1977,
-// pp. 100-102; ../shared/reference/control.md):
+// pp. 100-102; docs/design.md 7):
 //
 //   e_k     = y_k - theta_{k-1}^T phi_k                                  (prediction error)
 //   L_k     = V_{k-1} phi_k / (lambda + phi_k^T V_{k-1} phi_k)

@@ -1,5 +1,5 @@
 #pragma once
-// How a run talks to whoever started it (DESIGN.md section 1): a progress callback and a
+// How a run talks to whoever started it (docs/design.md 1): a progress callback and a
 // cancellation flag. The engine owns no threads; the server passes these in.
 #include <atomic>
 #include <functional>

@@ -3,7 +3,7 @@
 // flow state. It is the one object the simulation layer drives, for steady runs, prescribed motion
 // and (through the callbacks) aeroelastic coupling.
 //
-// Units: the flow's own (DESIGN.md 2): lengths in chords, time t in c / a_inf. The structure's
+// Units: the flow's own (docs/design.md 2): lengths in chords, time t in c / a_inf. The structure's
 // tau = omega_alpha t with omega_alpha = 2 M / Ubar in these units, so dt = dtau Ubar / (2 M).
 // Angles in radians.
 //
@@ -63,11 +63,8 @@ struct SolverOptions {
   // Steady iterations: far-field state with the point vortex of the current lift (Thomas & Salas).
   // Unsteady steps keep the far-field state of the last steady iteration (the mean flow's).
   bool farfield_vortex = true;
-  // Dual time: start the subiterations from 2 U_n - U_n-1 instead of U_n. Measured on CT5 (coarse
-  // mesh, 128 steps x 20-25 subiterations per cycle): error against the explicit scheme 0.14 % of
-  // the Cl amplitude instead of about 1 %; but it diverges when the subiterations do not converge
-  // (16 per step at 96 steps per CT5 cycle on the paper mesh; 20 per step for a slow flap
-  // oscillation at k = 0.02), so it is off by default.
+  // Dual time: start the subiterations from 2 U_n - U_n-1 instead of U_n; off by default (why:
+  // docs/engine.md, "Multigrid and dual-time convergence").
   bool dual_time_extrapolate = false;
   // Steady iterations and the pseudo-time iterations of dual time: FAS multigrid (multigrid.hpp;
   // levels 1 = single grid).

@@ -1,6 +1,6 @@
 #pragma once
 // The ideal gas: the only place that knows the Euler equations' physics.
-// Nondimensional (DESIGN.md 2): density by rho_inf, velocity by a_inf, pressure by rho_inf a_inf^2,
+// Nondimensional (docs/design.md 2): density by rho_inf, velocity by a_inf, pressure by rho_inf a_inf^2,
 // so the freestream has rho = 1, |u| = M, p = 1 / gamma, a = 1.
 //   U = (rho, rho u, rho v, E),  p = (gamma - 1) (E - rho (u^2 + v^2) / 2),
 //   F(U) . n = (rho Vn, rho u Vn + p nx, rho v Vn + p ny, (E + p) Vn),  Vn = u nx + v ny.

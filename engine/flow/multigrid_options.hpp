@@ -5,14 +5,12 @@ namespace flutterlab::flow {
 enum class MultigridCycle { v, w };
 
 // With multigrid every level's residual smoothing takes eps = epsilon_for(cfl, 8.5)
-// (residual_smoothing.hpp): 0.25 at cfl 12. Measured on NACA 0012, M 0.80, alpha 1.25, paper
-// mesh, 4 levels, W cycles, cfl 12: 104 cycles to 6 orders with eps 0.25, 118 with the single grid's
-// epsilon_for(cfl, 7) = 0.49, 111 with 0.35; 0.15 diverges at the trailing edge.
+// (residual_smoothing.hpp): 0.25 at cfl 12. The measurements behind it and the Courant numbers
+// below: docs/engine.md, "Multigrid and dual-time convergence" (the table of choices).
 inline constexpr double multigrid_smoothing_cfl = 8.5;
 // The Courant numbers of the steady and pseudo-time iterations when the case leaves numerics.cfl
-// at 0: with multigrid 12 (measured as above; 15 diverges at the trailing edge in the first 30
-// cycles), single grid 6 (the scheme is stable unsmoothed to about 7; at 12 with smoothing the
-// single grid stalls in a limit cycle).
+// at 0: 12 with multigrid, 6 on the single grid (the scheme is stable unsmoothed to about 7; at 12
+// with smoothing the single grid stalls in a limit cycle).
 inline constexpr double default_cfl_multigrid = 12.0;
 inline constexpr double default_cfl_single_grid = 6.0;
 

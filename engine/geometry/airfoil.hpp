@@ -9,7 +9,7 @@
 //
 // NACA 64A010 from its tabulated ordinates (see naca_64a_series.cpp), splined in sqrt(x) so the
 // leading-edge behaviour y ~ sqrt(x) is represented; NACA 64A006 is the 64A010 table scaled by 0.6
-// in thickness (DESIGN.md 3.1). Both are symmetric.
+// in thickness (docs/design.md 3.1). Both are symmetric.
 #include <string>
 #include <vector>
 

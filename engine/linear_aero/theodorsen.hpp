@@ -1,7 +1,7 @@
 #pragma once
 // Theodorsen's incompressible aerodynamics of a section with a trailing-edge flap (the paper's
 // Eq. 28 in the matrix form of Edwards, Ashley & Breakwell; Theodorsen, NACA Report 496, 1935;
-// Theodorsen & Garrick, NACA Report 736). See shared/reference/theodorsen.md.
+// Theodorsen & Garrick, NACA Report 736). See docs/design.md 7.
 //
 //   {-L b, M_alpha, H_beta} = rho b^4 Mnc q_tt + rho b^3 V (Bnc + C(k) R S2) q_t
 //                             + rho b^2 V^2 (Knc + C(k) R S1) q

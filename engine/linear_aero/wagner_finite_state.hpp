@@ -1,6 +1,6 @@
 #pragma once
 // The typical section with Theodorsen's aerodynamics in the time domain: R. T. Jones' two-lag
-// finite-state approximation of Wagner's function (shared/reference/theodorsen.md). In tau:
+// finite-state approximation of Wagner's function (docs/design.md 7). In tau:
 //
 //   Ms q'' + Cs q' + Ks q = (Ubar^2 / (pi mu)) D R (b1 e1 U y1 + b2 e2 U y2)
 //   y_i' = w - e_i U y_i,    w = S1 q + S2 q' / U        (3/4-chord downwash, i = 1, 2)

@@ -1,6 +1,6 @@
 #pragma once
 // Moving and deforming the O-mesh with the section (paper, "Integration of the Aerodynamic and
-// Structural Equations"; DESIGN.md 3.1), in three steps:
+// Structural Equations"; docs/design.md 3.1), in three steps:
 //   1. rigid pitch / plunge: every node moves as if attached to the airfoil, scaled by a factor
 //      falling linearly from 1 on the airfoil to 0 at the far field (along the node's ray);
 //   2. the airfoil nodes aft of the hinge rotate about the hinge by the flap angle;
@@ -10,7 +10,7 @@
 //      solution is a fixed shape times (R(-beta) - I), solved once to round-off at construction).
 // Steps 2-3 are done in the body frame and then carried by step 1.
 //
-// Signs (DESIGN.md 2): plunge h = xi b positive down, pitch alpha positive nose up about the pitch
+// Signs (docs/design.md 2): plunge h = xi b positive down, pitch alpha positive nose up about the pitch
 // axis, flap beta positive trailing edge down about the hinge. Chords; radians; b = c / 2.
 #include <vector>
 

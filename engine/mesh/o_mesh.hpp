@@ -29,7 +29,7 @@ struct OMeshOptions {
   double le_te_spacing_floor = 0.0015;  // smallest spacing along the surface at LE / TE, chords
 };
 
-/// Presets of DESIGN.md 3.1: coarse 64 x 16, paper 128 x 32 (4,096 nodes; the paper's 4,092),
+/// Presets of docs/design.md 3.1: coarse 64 x 16, paper 128 x 32 (4,096 nodes; the paper's 4,092),
 /// fine 256 x 64. Throws InvalidInput on mesh.preset for other names.
 OMeshOptions o_mesh_preset(const std::string& name);
 /// The same presets; nullopt for a name that is none of them.

@@ -1,5 +1,5 @@
 #pragma once
-// The case document (DESIGN.md section 5) as plain structs: one run of any kind.
+// The case document (docs/design.md 5) as plain structs: one run of any kind.
 //
 // Every field has a default here; the field table in case_fields.hpp names each one with its unit,
 // range and description, and is the single source for parsing (server/json/case_json), validation,

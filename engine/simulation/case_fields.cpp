@@ -514,7 +514,7 @@ std::vector<InputError> validate(const Case& c) {
   for (InputError& e : check_mesh(c.mesh))
     errors.push_back(std::move(e));  // the O-mesh's rules, effective size
   check_mass_matrix(c, field_errors, errors);
-  // The result's size limit for the flow's pictures (DESIGN.md 5: a result stays a few MB).
+  // The result's size limit for the flow's pictures (docs/design.md 5: a result stays a few MB).
   if (c.output.field_snapshots_tbar.size() > max_field_snapshots)
     errors.push_back({"output.field_snapshots_tbar", "at most 12 snapshots"});
   if (!c.output.field_snapshots_tbar.empty() && check_mesh(c.mesh).empty() &&

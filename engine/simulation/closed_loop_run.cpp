@@ -1,5 +1,5 @@
 // Kind closed_loop (paper, "Implementation of Adaptive Control Laws" and "Active Control Studies";
-// DESIGN.md 3.5). The plant is simulation::CoupledRun with a driven flap; the controller is
+// docs/design.md 3.5). The plant is simulation::CoupledRun with a driven flap; the controller is
 // control::AdaptiveController; they meet here through CoupledRun's three hooks:
 //
 //   sensor readout   vertical acceleration of the station d2(z/b)/d(tau)2, times the paper's
@@ -14,36 +14,11 @@
 // (timeline.perturbation_xi_rate, the paper's -0.01 b omega_alpha), then the answer to it until
 // timeline.tbar_end.
 //
-// Parameters the paper does not give (case.hpp defaults; the same in every preset):
-//  - ARMA order M = 4 (8 AR + 8 MA coefficients). The sampled plant has the section's 3 modes
-//    (6 poles) and 2 aerodynamic lag states with the flap driven; the MA part must also span the
-//    one-sample computational delay and the filter's group delay (about 2 samples, below). M = 4 is
-//    the smallest order that covers the 6 structural poles plus the delays; each extra order costs
-//    learning data (4M coefficients from 24 learning samples).
-//  - Forgetting factor 0.98: an effective memory of 1/(1 - lambda) = 50 samples (10 tbar at
-//    Te = 0.4 pi), about the length of the engaged period before the perturbation; values 0.95-0.99
-//    are the usual range for adaptive control with RLS (Astrom & Wittenmark, Adaptive Control, 2nd
-//    ed., 1995, sect. 2.2; Goodwin & Sin 1984, ch. 3).
-//  - Initial covariance V_0 = 1e6 I: the prior acts as a regularisation that fades as lambda^k / V_0
-//    against the data's information phi phi^T; the flap enters in radians (learning motion of
-//    0.8 deg = 0.014 rad, phi entries of order 1e-4 squared), so V_0 must be large next to
-//    1 / 0.014^2 = 5e3 for the learning period to identify the MA coefficients.
-//  - Covariance limit 1e8 on each d_j: with lambda < 1 and little excitation after suppression the
-//    covariance grows as lambda^-k (wind-up) and the next disturbance makes the estimate burst; the
-//    limit (a "constant trace"-like safeguard; Astrom & Wittenmark sect. 11.2) keeps it bounded.
-//  - Filter: the digital filter runs at 8 ticks per Te (an anti-aliasing prefilter in front of the
-//    sampler, as the analog filter ahead of an A/D converter) with its cutoff at the sampler's
-//    Nyquist frequency pi / Te (2.5 omega_alpha at Te = 0.4 pi; 60 dB down at twice that). It passes
-//    the flutter (near 0.5-0.7 omega_alpha) and the flap mode (1.5 omega_alpha) at unit gain and
-//    removes what would alias; its group delay (6.4 / omega_c, about 2 samples) is part of the
-//    plant the ARMA model identifies.
-//  - Learning amplitude 0.8 deg (paper), uniform distribution, seed 1; computational delay one sample
-//    (DESIGN.md 3.5); actuator time constant 0 (the paper's 1.87 deg per Te is a pure slew).
-// Measured sensitivity (Theodorsen, fig4 preset at Ubar 3.8, 20 learning seeds, runs suppressed):
-// M = 2: 1, M = 3: 0, M = 4: 16, M = 5: 15, M = 6: 14; lambda 0.95 / 0.98 / 0.99 / 1.0: 16 / 16 / 16
-// / 15; V_0 1e4 / 1e6 / 1e8: 16 each; no covariance limit: 16; filter cutoff 2 pi / Te: 16, no
-// filter: 17; learning amplitude 0.4 deg: 20. The failures are runs in which the flutter grew too
-// far during the learning period for the 2-deg flap; M is the only choice that matters.
+// The parameters the paper does not give are case.hpp's defaults, the same in every preset (ARMA
+// order M = 4, forgetting factor 0.98, V_0 = 1e6 I, d_j <= 1e8, the filter at 8 ticks per Te with
+// its cutoff at pi / Te, learning amplitude 0.8 deg, a computational delay of one sample, actuator
+// time constant 0); why each was chosen, and the measured sensitivity to each:
+// docs/control.md, "The parameters the paper leaves open".
 #include "engine/simulation/closed_loop_run.hpp"
 
 #include <algorithm>

@@ -1,9 +1,9 @@
 #pragma once
 // The Euler aerodynamic model: the 2-D Euler flow (engine/flow/euler_solver.hpp) about the typical
 // section, advanced together with the section (paper, "Integration of the Aerodynamic and
-// Structural Equations", Eqs. 8-9; DESIGN.md 3.4).
+// Structural Equations", Eqs. 8-9; docs/design.md 3.4).
 //
-// Time (DESIGN.md 2): the flow's t is in c / a_inf, the structure's tau = omega_alpha t with
+// Time (docs/design.md 2): the flow's t is in c / a_inf, the structure's tau = omega_alpha t with
 // omega_alpha = 2 M / Ubar (c / a_inf)^-1, so dt = dtau Ubar / (2 M) (one tbar = pi Ubar / M).
 // Geometry: the mesh pitches about the elastic axis x / c = (1 + a_h) / 2, the flap about the hinge
 // x / c = (1 + c_beta) / 2; Cm is about the elastic axis, Ch about the hinge (before delta_n).

@@ -2,7 +2,7 @@
 
 namespace flutterlab::simulation {
 
-// Steady NACA 0012 cases of ../shared/reference/euler.md (AGARD AR-211 / Jameson-Schmidt-Turkel
+// Steady NACA 0012 cases of docs/design.md 7 and docs/validation.md (AGARD AR-211 / Jameson-Schmidt-Turkel
 // inviscid results) and the AGARD CT5 pitching case (AGARD R-702, Landon 1982).
 std::vector<Preset> euler_presets() {
   std::vector<Preset> p;

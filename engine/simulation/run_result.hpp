@@ -1,5 +1,5 @@
 #pragma once
-// What a run returns (DESIGN.md section 5): summary figures, time histories, tables.
+// What a run returns (docs/design.md 5): summary figures, time histories, tables.
 // Plain data; server/json/result_json turns it into JSON and CSV.
 #include <limits>
 #include <optional>
@@ -74,7 +74,7 @@ struct ResultTable {
 
 /// A flow field on the structured O-mesh (ni points around, periodic; nj rings from the airfoil
 /// out), node by node (index j * ni + i): positions in chords, primitive variables nondimensional
-/// (DESIGN.md section 2). The final field goes to VTK only; snapshots (FieldSnapshot) are in the JSON.
+/// (docs/design.md 2). The final field goes to VTK only; snapshots (FieldSnapshot) are in the JSON.
 struct FlowField {
   int ni = 0, nj = 0;
   std::vector<double> x, y, density, u, v, pressure, mach, cp;

@@ -1,5 +1,5 @@
 #pragma once
-// RunResult -> JSON and CSV, the shapes of DESIGN.md section 5.
+// RunResult -> JSON and CSV, the shapes of docs/design.md 5.
 #include <nlohmann/json.hpp>
 #include <string>
 

@@ -983,7 +983,7 @@ struct History {
   std::optional<std::vector<double>> tbar, ch, beta_deg, power_coefficient;
 };
 
-/// A result's history (DESIGN.md section 5 columns); the columns not used here are accepted and ignored.
+/// A result's history (docs/design.md 5 columns); the columns not used here are accepted and ignored.
 History read_history(Fields& h) {
   History out;
   if (!h.present()) return out;

@@ -1,6 +1,6 @@
 #pragma once
 // A thin RAII layer over sqlite3: one connection, prepared statements only, the pragma set of
-// ../shared/reference/stack-notes.md section 2.2 on every open, numbered migrations.
+// docs/design.md 7 on every open, numbered migrations.
 //
 // A Database is not shared between threads without its mutex: callers lock `mutex()` (JobStore
 // does) for the whole of a statement's life or transaction.
