@@ -1,4 +1,4 @@
-// Eqs. (32)-(34) against the paper's own numbers (../shared/reference/paper-checks.md) and against
+// Eqs. (32)-(34) against the paper's own numbers (docs/scaling.md, "Checked against the paper") and against
 // the scale ratios of Eq. (31).
 #include "scaling/hinge_power.hpp"
 

@@ -13,7 +13,7 @@
 namespace flutterlab::scaling {
 namespace {
 
-// A typical section with the paper's 64A006 parameters (mu = 60 is DESIGN.md's placeholder), built
+// A typical section with the paper's 64A006 parameters (mu = 60, a placeholder), built
 // dimensionally: b = 5 ft at sea level, V = M a, omega_alpha = V / (b Ubar).
 struct Section {
   double mu = 60.0, x_alpha = 0.2, r_alpha = 0.5385, wh = 0.3434, x_beta = 0.008, r_beta = 0.06, wb = 1.5;

@@ -1,4 +1,4 @@
-// The case document contract (DESIGN.md section 5): strict parsing that names the field, defaults
+// The case document contract (docs/design.md 5): strict parsing that names the field, defaults
 // for every field, presets with overrides, and a canonical form for the cache key.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// Mesh convergence of the steady M 0.80, alpha 1.25 NACA 0012 lift (../shared/reference/euler.md:
-// "on refinement the change in CL must shrink"): coarse (64 x 16) -> paper (128 x 32) -> fine
+// Mesh convergence of the steady M 0.80, alpha 1.25 NACA 0012 lift (docs/engine.md:
+// on refinement the change in Cl must shrink): coarse (64 x 16) -> paper (128 x 32) -> fine
 // (256 x 64). Label slow: the fine mesh takes a minute.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A Slurm controller and node on this machine, in one folder, for the Slurm executor's tests
-# (../shared/reference/slurm-local.md). Daemons run as root and are ended by PID.
+# (docs/cluster.md). Daemons run as root and are ended by PID.
 #   local-slurm.sh start DIR   starts munged, slurmctld, slurmd; prints the SLURM_CONF path
 #   local-slurm.sh stop DIR    ends them by PID
 set -euo pipefail

@@ -1,5 +1,5 @@
 // AGARD CT5 (AGARD R-702, Landon 1982): NACA 0012 pitching about the quarter chord, M 0.755,
-// alpha = 0.016 + 2.51 sin(k s) deg, k = 0.0814. Checks from ../shared/reference/euler.md that need
+// alpha = 0.016 + 2.51 sin(k s) deg, k = 0.0814. Checks of AGARD R-702 (docs/design.md 7) that need
 // no tabulated data: periodic after two cycles, Cl loop nearly antisymmetric, lift lags incidence,
 // and the explicit and dual-time schemes agree.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Steady NACA 0012 on the paper mesh (128 x 32, far field at 25 chords) against
-// ../shared/reference/euler.md (Vassberg & Jameson 2010; AGARD AR-211).
+// docs/validation.md (Vassberg & Jameson 2010; AGARD AR-211).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,5 @@
-// Theodorsen's operator with a flap: the self-tests and table values of shared/reference/theodorsen.md.
+// Theodorsen's operator with a flap: self-tests, and the T-functions' values
+// computed to high precision from their formulas (docs/design.md 7).
 #include <gtest/gtest.h>
 
 #include "engine/linear_aero/theodorsen.hpp"

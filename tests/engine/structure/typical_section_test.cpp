@@ -10,7 +10,7 @@ namespace st = flutterlab::structure;
 
 namespace {
 /// Isogai's case A (NACA 64A010): a = -2, x_alpha = 1.8, r_alpha^2 = 3.48, omega_h/omega_alpha = 1
-/// (shared/reference/euler.md); the flap is made negligible for the 2-DOF checks.
+/// (docs/validation.md, "Isogai's case A"); the flap is made negligible for the 2-DOF checks.
 st::SectionParameters isogai_section() {
   st::SectionParameters s;
   s.a_h = -2.0;
