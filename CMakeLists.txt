@@ -22,7 +22,7 @@ find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 # Debian's cpp-httplib ships no CMake package; its pkg-config file carries the -D flags that every
-# translation unit including httplib.h must see (../shared/reference/stack-notes.md).
+# translation unit including httplib.h must see (docs/design.md 7).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
@@ -55,6 +55,7 @@ set(FLUTTERLAB_ENGINE_VERSION "${PROJECT_VERSION}+${FLUTTERLAB_GIT_SHA}")
 enable_testing()
 include(GoogleTest)
 
+add_subdirectory(equations)
 add_subdirectory(engine)
 add_subdirectory(scaling)
 add_subdirectory(server)

@@ -9,7 +9,7 @@
 //   (34)
 // with tbar = omega_alpha t / (2 pi), so d(beta)/dt = (omega_alpha / 2 pi) d(beta)/d(tbar) and
 // beta' / omega_alpha = d(beta)/d(tbar) / (2 pi). The simulation's "power coefficient" is
-// Ch d(beta)/d(tbar) (DESIGN.md section 5). The nondimensional values (taken with omega = omega_alpha)
+// Ch d(beta)/d(tbar) (docs/design.md 5). The nondimensional values (taken with omega = omega_alpha)
 // are the same for a model and its similar full-scale wing; the dimensional ones scale as
 // hinge moment per span n_M n_L n_T^-2 and power per span n_M n_L n_T^-3.
 // Check (paper): rho = 0.0023769 slug/ft^3, a = 1100 ft/s, c = 10 ft, M = 0.85, Ubar = 3:
@@ -30,17 +30,19 @@ struct DimensionalScales {
 
 DimensionalScales compute_dimensional_scales(const FlightCondition& c);
 
-/// The nondimensional Hbar per unit Ch and Pbar per unit power coefficient (omega = omega_alpha).
+/// The nondimensional Hbar per unit Ch and Pbar per unit power coefficient (omega = omega_alpha;
+/// equations/hinge_power.hpp), after checking that Ubar and mu are positive.
 struct NondimensionalScales {
   double hinge_moment_bar_per_ch;          // (2 / pi) Ubar^2 / mu
   double power_bar_per_power_coefficient;  // (2 / pi) Ubar^2 / mu / (2 pi)
 };
 NondimensionalScales compute_nondimensional_scales(double ubar, double mass_ratio);
 
-/// Eq. (34)'s time average of a sampled power coefficient over [tbar1, tbar2] (trapezoidal, with
-/// the ends interpolated); positive_only averages max(P, 0) (the paper: "for some applications one
-/// would use only the positive part"). Throws ScalingInputError for unsorted or mismatched columns
-/// ("tbar", "power_coefficient") or an empty interval ("tbar_1", "tbar_2").
+/// Eq. (34)'s time average of a sampled power coefficient over [tbar1, tbar2]
+/// (equations::time_average after checking the columns); positive_only averages max(P, 0) (the
+/// paper: "for some applications one would use only the positive part"). Throws ScalingInputError
+/// for unsorted or mismatched columns ("tbar", "power_coefficient") or an empty interval ("tbar_1",
+/// "tbar_2").
 double average_power_coefficient(const std::vector<double>& tbar, const std::vector<double>& power,
                                  double tbar1, double tbar2, bool positive_only = false);
 

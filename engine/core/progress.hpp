@@ -1,6 +1,6 @@
 #pragma once
-// How a run talks to whoever started it (DESIGN.md section 1): a progress callback, a
-// cancellation flag and the store of identified models. The engine owns no threads; the server passes these in.
+// How a run talks to whoever started it (docs/design.md 1): a progress callback, a cancellation
+// flag and the store of identified models. The engine owns no threads; the server passes these in.
 #include <atomic>
 #include <functional>
 #include <limits>
