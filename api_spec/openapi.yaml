@@ -2289,6 +2289,15 @@ components:
               maximum: 500
               default: 80
               x-unit: iterations
+            tail_drop_orders:
+              description: "Identification: a step also stops once its residual is this many orders below the largest first
+                residual of its run (the pulse's step), so the small changes of the decaying tail cost few
+                iterations; 0: every step to rom.inner_drop_orders of its own. Unit: orders."
+              type: number
+              minimum: 0
+              maximum: 12
+              default: 8
+              x-unit: orders
             max_order:
               description: "The model's most states (ERA order; lowered while the model is unstable). Unit: states."
               type: integer

@@ -22,7 +22,7 @@ struct IdentificationOptions {
   double dt = 0.1;               // time step, c / a_inf
   int n_markov = 400;            // Markov parameters after the pulse's level (the response's length)
   flow::InnerIterations inner{80, 3.0};  // each step's pseudo-time iterations
-  double tail_drop_orders = 4.0;  // > 0: also stop a step at this many orders below the run's largest first residual
+  double tail_drop_orders = 8.0;  // > 0: also stop a step at this many orders below the run's largest first residual
   bool with_flap = true;         // false: the flap column is zero (no flap)
   bool validate = true;          // the combined-excitation run (step 3)
   EraOptions era;

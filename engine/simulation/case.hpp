@@ -155,7 +155,7 @@ struct RomSpec {
   double chords = 40.0;             // length of each pulse response, chords of travel
   double inner_drop_orders = 4.0;   // each step's pseudo-time iterations: residual drop
   int inner_max = 80;               // ... and their cap
-  double tail_drop_orders = 4.0;    // ... or until it is this far below the run's largest first residual (0: off)
+  double tail_drop_orders = 8.0;    // ... or until it is this far below the run's largest first residual (0: off)
   int max_order = 60;               // most states of the model
   double singular_value_tolerance = 1e-7;  // keep Hankel singular values above this times the largest
   double validation_amplitude_deg = 0.5;  // the combined excitation the model is checked against (its checked range)
