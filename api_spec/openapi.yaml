@@ -379,26 +379,36 @@ paths:
       - $ref: '#/components/parameters/JobId'
     get:
       operationId: getJobResult
-      summary: The result of a succeeded job, as JSON or (Accept text/csv) the time histories as CSV
+      summary: The result of a succeeded job, as JSON (whole or one part) or (Accept text/csv) the time histories as CSV
       tags: [ jobs ]
       parameters:
         - name: table
           in: query
-          description: with Accept text/csv, a result table (e.g. a sweep's points) instead of the histories
+          description: with Accept text/csv, a result table (e.g. a sweep's points) instead of the histories;
+            with `part=table`, the table to answer as JSON
           schema:
             type: string
         - name: part
           in: query
           description: |
-            `summary`: the result without its histories (`history_rows` says how many) and flow fields,
-            its tables with their columns, views and `row_count` but no rows (a page shows that first,
-            while the whole result loads)
+            One piece of the result, for a page that loads what its panels need:
+            `summary`: the result without its histories, table rows and flow fields; `history_rows`,
+            `history_columns` (the history columns that have numbers), `fields_tbar` (the snapshots'
+            instants) and each table's `row_count` say what the other parts hold.
+            `history`: `{part, history}`. `table` (with `table=NAME`): `{part, name, table}` with its rows
+            and views. `fields`: `{part, fields}`, with `snapshot=K` only the K-th.
           schema:
             type: string
-            enum: [ summary ]
+            enum: [ summary, history, table, fields ]
+        - name: snapshot
+          in: query
+          description: with `part=fields`, the one snapshot to answer (0-based, in the order of `fields_tbar`)
+          schema:
+            type: integer
+            minimum: 0
       responses:
         '200':
-          description: The result
+          description: The result, or the part asked for
           headers:
             Flutterlab-Cached:
               description: '`true` when the job took a result computed before'
@@ -408,12 +418,16 @@ paths:
           content:
             application/json:
               schema:
-                $ref: '#/components/schemas/RunResult'
+                oneOf:
+                  - $ref: '#/components/schemas/RunResult'
+                  - $ref: '#/components/schemas/ResultPart'
             text/csv:
               schema:
                 type: string
                 description: a header line `tbar,xi,alpha_deg,beta_deg,beta_cmd_deg,cl,cm,ch,sensor,power_coefficient`, then
                   one row per time step
+        '400':
+          $ref: '#/components/responses/BadRequest'
         '404':
           $ref: '#/components/responses/NotFound'
         '406':
@@ -1264,6 +1278,16 @@ components:
         history_rows:
           type: integer
           description: on `?part=summary` answers of results with histories, the time steps they have
+        history_columns:
+          type: array
+          description: on `?part=summary` answers of results with histories, the history columns that hold numbers
+          items:
+            type: string
+        fields_tbar:
+          type: array
+          description: on `?part=summary` answers of results with flow-field snapshots, their instants (`?part=fields&snapshot=K`)
+          items:
+            type: [ number, 'null' ]
         table_order:
           type: array
           description: the names of `tables` in the order the engine made them (the most telling first)
@@ -1298,6 +1322,63 @@ components:
           type: array
           items:
             type: string
+    ResultPart:
+      type: object
+      description: |
+        One piece of a result (`GET /v1/jobs/{id}/result?part=history|table|fields`), exactly as it is
+        in the whole result: the histories, one table with its rows and views, or the flow-field
+        snapshots (all, or the one `snapshot=K` names).
+      required: [ part ]
+      properties:
+        part:
+          type: string
+          enum: [ history, table, fields ]
+        history:
+          type: object
+          description: the time histories as columns of equal length (empty for a result without)
+          additionalProperties:
+            $ref: '#/components/schemas/Column'
+        name:
+          type: string
+          description: the table's name (`part=table`)
+        table:
+          type: object
+          required: [ columns, rows ]
+          properties:
+            columns:
+              type: array
+              items:
+                type: string
+            rows:
+              type: array
+              items:
+                type: array
+                items:
+                  type: [ number, 'null' ]
+            views:
+              type: array
+              items:
+                $ref: '#/components/schemas/TableView'
+        fields:
+          type: array
+          items:
+            type: object
+            required: [ tbar, ni, nj, x, y, mach, cp ]
+            properties:
+              tbar:
+                type: number
+              ni:
+                type: integer
+              nj:
+                type: integer
+              x:
+                $ref: '#/components/schemas/Column'
+              y:
+                $ref: '#/components/schemas/Column'
+              mach:
+                $ref: '#/components/schemas/Column'
+              cp:
+                $ref: '#/components/schemas/Column'
     TableView:
       type: object
       description: |

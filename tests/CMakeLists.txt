@@ -105,6 +105,14 @@ if(FLUTTERLAB_NODE)
     set_tests_properties(browser.${page} PROPERTIES LABELS browser TIMEOUT 600
       ENVIRONMENT "FLUTTERLAB=$<TARGET_FILE:flutterlab>;FLUTTERLAB_WEB=${PROJECT_SOURCE_DIR}/web;FLUTTERLAB_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts/browser")
   endforeach()
+  # Lighthouse (npm) on the results page of a coarse-mesh fig4 Euler closed loop: the median of 3
+  # runs scores >= 90 with a total blocking time < 200 ms; the reports and a one-line summary go to
+  # build/test-artifacts/browser/lighthouse-results.*. Alone, as timing on a shared machine is noisy.
+  add_test(NAME browser.lighthouse_results
+           COMMAND ${FLUTTERLAB_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/lighthouse_results.mjs
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+  set_tests_properties(browser.lighthouse_results PROPERTIES LABELS browser TIMEOUT 900 RUN_SERIAL TRUE
+    ENVIRONMENT "FLUTTERLAB=$<TARGET_FILE:flutterlab>;FLUTTERLAB_WEB=${PROJECT_SOURCE_DIR}/web;FLUTTERLAB_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts/browser")
 endif()
 
 # The Slurm executor against a real local Slurm (label slurm): the daemons are started by

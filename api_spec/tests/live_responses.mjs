@@ -144,6 +144,15 @@ try {
   check('csv header', csv.text.startsWith('tbar,xi,alpha_deg'));
   await expectRoute('result table missing', '/v1/jobs/{id}/result', 'GET', `/v1/jobs/${id}/result?table=none`,
     { headers: { Accept: 'text/csv' } }, 406);
+  // The parts a page loads one at a time.
+  const summaryPart = await expectRoute('result summary part', '/v1/jobs/{id}/result', 'GET', `/v1/jobs/${id}/result?part=summary`, {}, 200);
+  check('summary part: history columns', Array.isArray(summaryPart.json.history_columns) && summaryPart.json.history_columns[0] === 'tbar');
+  const historyPart = await expectRoute('result history part', '/v1/jobs/{id}/result', 'GET', `/v1/jobs/${id}/result?part=history`, {}, 200);
+  check('history part: the histories', historyPart.json.part === 'history' && historyPart.json.history.tbar.length === summaryPart.json.history_rows);
+  await expectRoute('result fields part', '/v1/jobs/{id}/result', 'GET', `/v1/jobs/${id}/result?part=fields`, {}, 200);
+  await expectRoute('result table part missing', '/v1/jobs/{id}/result', 'GET', `/v1/jobs/${id}/result?part=table&table=none`, {}, 404);
+  await expectRoute('result snapshot missing', '/v1/jobs/{id}/result', 'GET', `/v1/jobs/${id}/result?part=fields&snapshot=3`, {}, 404);
+  await expectRoute('result bad part', '/v1/jobs/{id}/result', 'GET', `/v1/jobs/${id}/result?part=rows`, {}, 400);
   await expectRoute('full scale', '/v1/jobs/{id}/full-scale', 'POST', `/v1/jobs/${id}/full-scale`,
     { body: { full_scale: { chord_ft: 10, altitude_ft: 0, span_ft: 20 } } }, 200);
   await expectRoute('full scale, another Mach', '/v1/jobs/{id}/full-scale', 'POST', `/v1/jobs/${id}/full-scale`,

@@ -1,7 +1,8 @@
 // POST /v1/jobs, GET /v1/jobs, GET /v1/jobs/{id}, POST /v1/jobs/{id}/cancel,
-// GET /v1/jobs/{id}/result (JSON, its summary part, or CSV), GET /v1/jobs/{id}/events (Server-Sent Events).
+// GET /v1/jobs/{id}/result (JSON, one of its parts, or CSV), GET /v1/jobs/{id}/events (Server-Sent Events).
 #include <httplib.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -90,6 +91,83 @@ bool wants_csv(const httplib::Request& req) {
   if (csv == std::string::npos) return false;
   const auto js = accept.find("application/json");
   return js == std::string::npos || csv < js;
+}
+
+/// True when a history column has at least one number (a column of nulls draws nothing).
+bool has_numbers(const json& column) {
+  if (!column.is_array()) return false;
+  for (const json& v : column)
+    if (v.is_number()) return true;
+  return false;
+}
+
+/// GET /v1/jobs/{id}/result?part=...: the pieces a page loads one at a time.
+///   summary  everything but the histories, the fields and the tables' rows (`history_rows`,
+///            `history_columns`, `fields_tbar` and each table's `row_count` say what the rest holds)
+///   history  {"history": the time histories} ({} for a result without)
+///   table    with table=NAME: {"name", "table": that table with its rows and views}
+///   fields   {"fields": the flow-field snapshots}; with snapshot=K (0-based) only that one
+void send_part(const httplib::Request& req, httplib::Response& res, json doc) {
+  const std::string part = req.get_param_value("part");
+  json out;
+  if (part == "summary") {
+    if (doc.contains("history") && doc["history"].is_object()) {
+      const json& h = doc["history"];
+      if (h.contains("tbar")) doc["history_rows"] = h["tbar"].size();
+      json columns = json::array();
+      for (const auto& [name, column] : simulation::TimeHistory{}.columns())
+        if (h.contains(name) && has_numbers(h[name])) columns.push_back(name);
+      for (const auto& [name, column] : h.items())
+        if (std::find(columns.begin(), columns.end(), name) == columns.end() && has_numbers(column))
+          columns.push_back(name);
+      doc["history_columns"] = std::move(columns);
+    }
+    if (doc.contains("fields") && doc["fields"].is_array()) {
+      json tbars = json::array();
+      for (const json& f : doc["fields"]) tbars.push_back(f.value("tbar", json()));
+      doc["fields_tbar"] = std::move(tbars);
+    }
+    doc.erase("history");
+    doc.erase("fields");
+    if (doc.contains("tables"))
+      for (auto& [name, t] : doc["tables"].items()) {
+        t["row_count"] = t["rows"].size();
+        t["rows"] = json::array();
+      }
+    out = std::move(doc);
+  } else if (part == "history") {
+    out["history"] = doc.contains("history") && doc["history"].is_object() ? std::move(doc["history"]) : json::object();
+  } else if (part == "table") {
+    if (!req.has_param("table") || req.get_param_value("table").empty())
+      return send_problem(res, 400, "part=table needs table=NAME (the names are in ?part=summary's tables)", "table");
+    const std::string name = req.get_param_value("table");
+    if (!doc.contains("tables") || !doc["tables"].contains(name))
+      return send_problem(res, 404, "this result has no table '" + name + "'", "table");
+    out["name"] = name;
+    out["table"] = std::move(doc["tables"][name]);
+  } else if (part == "fields") {
+    json fields = doc.contains("fields") && doc["fields"].is_array() ? std::move(doc["fields"]) : json::array();
+    if (req.has_param("snapshot")) {
+      const std::string v = req.get_param_value("snapshot");
+      std::size_t k = 0;
+      bool ok = !v.empty() && v.size() <= 4;
+      for (char ch : v) ok = ok && ch >= '0' && ch <= '9';
+      if (ok) k = std::stoul(v);
+      if (!ok || k >= fields.size())
+        return send_problem(res, 404, "this result has " + std::to_string(fields.size()) +
+                                          " flow-field snapshots; snapshot must be 0 to " +
+                                          std::to_string(fields.empty() ? 0 : fields.size() - 1),
+                            "snapshot");
+      fields = json::array({std::move(fields[k])});
+    }
+    out["fields"] = std::move(fields);
+  } else {
+    return send_problem(res, 400, "part must be summary, history, table or fields (or left out for the whole result)",
+                        "part");
+  }
+  out["part"] = part;
+  res.status = 200;
+  res.set_content(out.dump(), "application/json");
 }
 
 void submit(const httplib::Request& req, httplib::Response& res, RouteContext& ctx) {
@@ -226,24 +304,7 @@ void result(const httplib::Request& req, httplib::Response& res, RouteContext& c
     res.set_content(std::move(csv), "text/csv");
     return;
   }
-  if (req.has_param("part")) {
-    const std::string part = req.get_param_value("part");
-    if (part != "summary") return send_problem(res, 400, "part must be summary (or left out for the whole result)", "part");
-    // What a page shows first: everything but the histories, the tables' rows and the fields.
-    json doc = json::parse(text);
-    if (doc.contains("history") && doc["history"].contains("tbar")) doc["history_rows"] = doc["history"]["tbar"].size();
-    doc.erase("history");
-    doc.erase("fields");
-    if (doc.contains("tables"))
-      for (auto& [name, t] : doc["tables"].items()) {
-        t["row_count"] = t["rows"].size();
-        t["rows"] = json::array();
-      }
-    doc["part"] = "summary";
-    res.status = 200;
-    res.set_content(doc.dump(), "application/json");
-    return;
-  }
+  if (req.has_param("part")) return send_part(req, res, json::parse(text));
   res.status = 200;
   res.set_content(text, "application/json");
 }

@@ -2,7 +2,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { startServer, openBrowser, foreignRequests, screenshot, submitAndWait } from './harness.mjs';
+import { startServer, openBrowser, foreignRequests, screenshot, submitAndWait, drawAll } from './harness.mjs';
 
 let server; let b; let preset; let formPreset; let names; let allPresets;
 before(async () => {
@@ -76,7 +76,7 @@ test('a short Theodorsen closed-loop job from the console shows progress, finish
   await screenshot(b.page, 'console-closed-loop-succeeded');
 
   await b.page.click('#active-results');
-  await b.page.waitForSelector('body[data-ready="true"]');
+  await drawAll(b.page);
   for (const panel of ['alpha', 'xi', 'beta', 'ch', 'power', 'sensor']) {
     const plot = b.page.locator(`[data-panel="${panel}"] .plot`);
     const points = Number(await plot.getAttribute('data-points'));
@@ -112,7 +112,7 @@ test('two results overlaid: ticking two jobs and Compare draws both on every pan
   await rows.nth(0).locator('input[type="checkbox"]').check();
   await rows.nth(1).locator('input[type="checkbox"]').check();
   await b.page.click('#compare');
-  await b.page.waitForSelector('body[data-ready="true"]');
+  await drawAll(b.page);
   assert.match(b.page.url(), /compare=/);
   assert.equal(await b.page.locator('[data-panel="alpha"] .plot').getAttribute('data-series'), '2', 'alpha of A and of B');
   assert.equal(await b.page.locator('[data-panel="beta"] .plot').getAttribute('data-series'), '4', 'beta and command of A and of B');
@@ -145,7 +145,7 @@ test('a flutter sweep draws its flutter boundary and a suppression map its map (
   const submit = (doc) => submitAndWait(server.origin, doc);
   const sweep = await submit({ kind: 'flutter_sweep', flow: { aero_model: 'theodorsen' }, sweep: { mach: [0.5, 0.6, 0.7, 0.8] } });
   await b.page.goto(`${server.origin}/results.html?job=${sweep}`);
-  await b.page.waitForSelector('body[data-ready="true"]');
+  await drawAll(b.page);
   const boundary = b.page.locator('[data-table-plot] .plot', { hasText: 'Flutter boundary' });
   assert.equal(await boundary.getAttribute('data-series'), '2', 'flutter and static divergence Ubar');
   assert.equal(await boundary.getAttribute('data-points'), '8', 'one flutter and one divergence Ubar per Mach');
@@ -155,7 +155,7 @@ test('a flutter sweep draws its flutter boundary and a suppression map its map (
     map: { ...preset.case.map, beta_max_deg: [1, 2, 3], aero_model: 'theodorsen' } };
   const map = await submit(mapCase);
   await b.page.goto(`${server.origin}/results.html?job=${map}`);
-  await b.page.waitForSelector('body[data-ready="true"]');
+  await drawAll(b.page);
   const cells = Number(await b.page.locator('[data-table-plot="map"] .plot').getAttribute('data-points'));
   const expected = 3 * (preset.case.map?.sample_period_tau?.length || 1);
   assert.equal(cells, expected, 'one cell per (beta_max, sample period)');

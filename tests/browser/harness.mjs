@@ -106,18 +106,18 @@ export function foreignRequests(requests, origin) {
 }
 
 /// Submits a case (or {"preset", "overrides"}) to POST /v1/jobs and waits for it to finish; answers
-/// the job id of a success and throws on any other end (with the job's error), or after 60 s.
-export async function submitAndWait(origin, doc) {
+/// the job id of a success and throws on any other end (with the job's error), or after `timeoutS`.
+export async function submitAndWait(origin, doc, { timeoutS = 60 } = {}) {
   const r = await fetch(`${origin}/v1/jobs`, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(doc) });
   if (r.status !== 202 && r.status !== 200) throw new Error(`submission answered ${r.status}: ${await r.text()}`);
   const job = await r.json();
-  for (let i = 0; i < 600; i++) {
+  for (let i = 0; i < timeoutS * 10; i++) {
     const j = await (await fetch(`${origin}/v1/jobs/${job.id}`)).json();
     if (j.state === 'succeeded') return j.id;
     if (['failed', 'canceled'].includes(j.state)) throw new Error(`job ${j.id} ${j.state}: ${JSON.stringify(j.error)}`);
     await sleep(100);
   }
-  throw new Error(`job ${job.id} did not finish in 60 s`);
+  throw new Error(`job ${job.id} did not finish in ${timeoutS} s`);
 }
 
 export async function screenshot(page, name) {
@@ -125,4 +125,25 @@ export async function screenshot(page, name) {
   const file = join(ARTIFACTS, `${name}.png`);
   await page.screenshot({ path: file, fullPage: true });
   return file;
+}
+
+/// The results page draws each plot when it comes near the screen: waits for the page, scrolls to
+/// every panel not drawn yet until all are (`body[data-drawn]`), then back to the top.
+export async function drawAll(page, { timeout = 60000 } = {}) {
+  await page.waitForSelector('body[data-ready="true"]');
+  const deadline = Date.now() + timeout;
+  while (Date.now() < deadline) {
+    const left = await page.evaluate(() => {
+      const next = document.querySelector('#out [data-lazy="pending"]');
+      if (next) next.scrollIntoView({ block: 'center' });
+      return document.querySelectorAll('#out [data-lazy="pending"], #out [data-lazy="loading"]').length;
+    });
+    if (!left) {
+      await page.waitForSelector('body[data-drawn="true"]');
+      await page.evaluate(() => window.scrollTo(0, 0));
+      return;
+    }
+    await sleep(25);
+  }
+  throw new Error('the results page did not draw every panel in time');
 }

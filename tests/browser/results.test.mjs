@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { startServer, openBrowser, foreignRequests, screenshot, submitAndWait, ARTIFACTS } from './harness.mjs';
+import { startServer, openBrowser, foreignRequests, screenshot, submitAndWait, drawAll, ARTIFACTS } from './harness.mjs';
 
 let server; let b; let flutter; let flutterResult; let locked;
 const post = (doc) => submitAndWait(server.origin, doc);
@@ -26,7 +26,7 @@ after(async () => {
 
 async function open(query) {
   await b.page.goto(`${server.origin}/results.html?${query}`);
-  await b.page.waitForSelector('body[data-ready="true"]');
+  await drawAll(b.page);
 }
 
 test('a Theodorsen flutter result draws V-g and V-f, one series per mode, with the flutter point at flutter_ubar', async () => {
@@ -165,9 +165,77 @@ test("a closed loop in the paper's layout: the learning end, the perturbation, t
   await screenshot(b.page, 'results-closed-loop-paper-layout');
 });
 
+// The page fetches what the panels on the screen need: the summary part first, each table's rows
+// when a view of it comes near the screen, the histories once for all the history panels, a table's
+// rows for its list when it is opened; never the whole result (that is the JSON download's).
+test('a fig4 Euler result loads its parts on demand, and still shows the histories, the surface Cp slider and a table', async () => {
+  const id = await post({ preset: 'fig4', overrides: { mesh: { preset: 'coarse' } } });
+  const r = await result(id);
+  const context = await b.browser.newContext({ viewport: { width: 1440, height: 900 } });
+  const page = await context.newPage();
+  const asked = [];
+  page.on('request', (q) => { const u = new URL(q.url()); if (u.pathname === `/v1/jobs/${id}/result`) asked.push(u.search); });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  try {
+    await page.goto(`${server.origin}/results.html?job=${id}`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await page.waitForLoadState('networkidle');
+    assert.equal(asked[0], '?part=summary', 'the summary part first');
+    assert.ok(!asked.includes(''), `never the whole result (asked: ${asked.join(' ')})`);
+    assert.ok(!asked.includes('?part=history'), 'the histories are not fetched before their panels are near the screen');
+    const alpha = page.locator('#plots [data-panel="alpha"]');
+    assert.equal(await alpha.getAttribute('data-lazy'), 'pending', 'the pitch panel waits below the first screen');
+    const before = await page.evaluate(() => document.querySelector('#plots-section').getBoundingClientRect().top);
+    assert.ok(before > 900, `the history panels start below the first screen (${before} px)`);
+
+    // The histories: scrolled to, fetched once for every panel, drawn with every sample.
+    await alpha.scrollIntoViewIfNeeded();
+    await page.locator('#plots [data-panel="alpha"][data-lazy="drawn"] .plot').waitFor();
+    assert.equal(Number(await alpha.locator('.plot').getAttribute('data-points')), r.history.tbar.length);
+    await page.locator('#plots [data-panel="power"]').scrollIntoViewIfNeeded();
+    await page.locator('#plots [data-panel="power"][data-lazy="drawn"] .plot').waitFor();
+    assert.equal(asked.filter((q) => q === '?part=history').length, 1, 'the histories fetched once for all panels');
+
+    // The surface pressure: the slider moves the frame and the curve.
+    const surface = page.locator('[data-table-plot="surface_history"]');
+    await surface.scrollIntoViewIfNeeded();
+    await page.locator('[data-table-plot="surface_history"][data-lazy="drawn"] .plot').waitFor();
+    assert.ok(asked.includes('?part=table&table=surface_history'));
+    assert.ok(asked.includes('?part=table&table=shocks'), "the shocks' table for the frame's shock marks");
+    const plot = surface.locator('.plot');
+    const frames = [...new Set(r.tables.surface_history.rows.map((x) => x[0]))];
+    const first = { frame: await plot.getAttribute('data-frame'), y: await plot.getAttribute('data-first-y') };
+    assert.equal(Number(first.frame), frames[0]);
+    await surface.locator('.frame-slider').fill(String(frames.length - 1));
+    assert.equal(Number(await plot.getAttribute('data-frame')), frames[frames.length - 1], 'the slider moves the frame');
+    assert.notEqual(await plot.getAttribute('data-first-y'), first.y, 'and the curve');
+    assert.match(await surface.locator('.frame-readout').textContent(), /α/, 'the pitch angle at the frame');
+
+    // A table's rows when it is opened.
+    const shocks = page.locator('#tables details[data-table="shocks"]');
+    await shocks.locator('summary').click();
+    await page.locator('#tables details[data-table="shocks"][data-filled="true"]').waitFor();
+    assert.equal(await shocks.locator('tbody tr').count(), Math.min(500, r.tables.shocks.rows.length));
+    assert.equal(await shocks.locator('tbody tr').first().locator('td').count(), r.tables.shocks.columns.length);
+
+    // Everything else is still there once scrolled to; still nothing asked twice, nor the whole result.
+    await drawAll(page);
+    assert.ok(await page.locator('.plot').count() >= 14, 'every plot drawn');
+    assert.equal(await page.locator('[data-lazy="failed"]').count(), 0);
+    assert.ok(!asked.includes(''), 'never the whole result');
+    assert.equal(asked.length, new Set(asked).size, `each part asked for once (${asked.join(' ')})`);
+    await screenshot(page, 'results-fig4-euler-lazy');
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
+
 // Lighthouse's total blocking time, measured the same way in the page: the long tasks (over 50 ms)
-// from the navigation until the page has drawn every plot, each counted beyond its first 50 ms.
-// Kept in the artifacts (results-blocking-time.json).
+// from the navigation until the page has drawn every plot (scrolled to each in turn), each counted
+// beyond its first 50 ms. Kept in the artifacts (results-blocking-time.json); Lighthouse itself runs
+// in browser.lighthouse_results (lighthouse_results.mjs).
 test('a fig4 Euler result draws without blocking the page: total blocking time under 200 ms', async () => {
   const id = await post({ preset: 'fig4', overrides: { mesh: { preset: 'coarse' } } });
   const context = await b.browser.newContext({ viewport: { width: 1440, height: 900 } });
@@ -179,15 +247,19 @@ test('a fig4 Euler result draws without blocking the page: total blocking time u
   });
   await page.goto(`${server.origin}/results.html?job=${id}`);
   await page.waitForSelector('body[data-ready="true"]');
+  await page.waitForLoadState('networkidle');
+  const firstScreen = await page.evaluate(() => window.__longTasks.slice());
+  await drawAll(page);
   const tasks = await page.evaluate(() => window.__longTasks);
   const plots = await page.locator('.plot').count();
   await context.close();
-  const blocking = tasks.reduce((sum, d) => sum + Math.max(0, d - 50), 0);
+  const blocking = (ts) => ts.reduce((sum, d) => sum + Math.max(0, d - 50), 0);
   mkdirSync(ARTIFACTS, { recursive: true });
   writeFileSync(join(ARTIFACTS, 'results-blocking-time.json'),
-    `${JSON.stringify({ case: 'fig4, mesh coarse', plots, long_tasks_ms: tasks, total_blocking_time_ms: blocking }, null, 1)}\n`);
+    `${JSON.stringify({ case: 'fig4, mesh coarse', plots, first_screen_long_tasks_ms: firstScreen, first_screen_blocking_time_ms: blocking(firstScreen),
+      long_tasks_ms: tasks, total_blocking_time_ms: blocking(tasks) }, null, 1)}\n`);
   assert.ok(plots >= 14, `the page drew its plots (${plots})`);
-  assert.ok(blocking < 200, `total blocking time ${blocking.toFixed(0)} ms (long tasks ${tasks.map((d) => d.toFixed(0)).join(', ')})`);
+  assert.ok(blocking(tasks) < 200, `total blocking time ${blocking(tasks).toFixed(0)} ms (long tasks ${tasks.map((d) => d.toFixed(0)).join(', ')})`);
 });
 
 test('at 400 px no page scrolls sideways', async () => {
@@ -195,7 +267,8 @@ test('at 400 px no page scrolls sideways', async () => {
   try {
     for (const path of ['index.html', 'console.html', `results.html?job=${flutter}`]) {
       await b.page.goto(`${server.origin}/${path}`);
-      await b.page.waitForSelector('body[data-ready="true"]');
+      if (path.startsWith('results')) await drawAll(b.page);
+      else await b.page.waitForSelector('body[data-ready="true"]');
       const width = await b.page.evaluate(() => document.documentElement.scrollWidth);
       await screenshot(b.page, `phone-${path.split(/[.?]/)[0]}`);
       assert.ok(width <= 400, `${path}: scrollWidth ${width} > 400`);

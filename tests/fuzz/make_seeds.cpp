@@ -211,6 +211,9 @@ int main(int argc, char** argv) {
   http_seed("query", "get_jobs", "?state=succeeded&limit=5&before=3" + end);
   http_seed("result_csv", "get_job", "1/result?table=points HTTP/1.1\r\nHost: 127.0.0.1\r\nAccept: text/csv\r\n\r\n");
   http_seed("result_summary", "get_job", "1/result?part=summary" + end);
+  http_seed("result_history", "get_job", "1/result?part=history" + end);
+  http_seed("result_table", "get_job", "1/result?part=table&table=points" + end);
+  http_seed("result_fields", "get_job", "1/result?part=fields&snapshot=0" + end);
   http_seed("events", "get_job", "2/events" + end);
   http_seed("cancel", "post_job", "1/cancel" + end);
   http_seed("health", "post", "/v1/health" + end);
@@ -242,6 +245,7 @@ int main(int argc, char** argv) {
                                       "Authorization: Bearer x\r\n", "/v1/", "/v1/jobs", "/v1/jobs/",
                                       "/cancel", "/result", "/events", "/v1/run", "/v1/health", "/v1/presets",
                                       "/v1/scaling/", "/v1/case-fields", "/v1/summary-fields", "/v1/openapi.yaml", "?state=", "?part=summary",
+                                      "?part=history", "?part=table&table=", "?part=fields", "&snapshot=",
                                       "&limit=", "&before=", "?table=", "%20", "%2F", "%00", "%ff", "%c3%a9",
                                       "..", "//", "0\r\n\r\n", "999999999999999999"};
   for (const std::string& op : server::scaling_operations()) http_words.insert(op);

@@ -2,6 +2,8 @@
 // job and a classical flutter point answered synchronously, both with the engine's own numbers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "server/cli/serve_options.hpp"
 #include "tests/server/server_fixture.hpp"
 
@@ -60,6 +62,69 @@ TEST(RealEngine, TheSummaryPartOfAResultLeavesOutTheHistoriesAndTheTablesRows) {
   }
   EXPECT_FALSE(part.contains("history_rows")) << "a flutter result has no histories";
   EXPECT_EQ(c.Get((path + "?part=rows").c_str())->status, 400);
+}
+
+// The parts a page loads one at a time: ?part=history, ?part=table&table=NAME and ?part=fields
+// (&snapshot=K) give exactly the whole result's pieces; ?part=summary says which there are
+// (history_columns, fields_tbar, row_count). A short coarse-mesh Euler response with the surface
+// pressure and two flow-field snapshots.
+TEST(RealEngine, ThePartsOfAnEulerResultAreTheWholeResultsPieces) {
+  TestServer server({}, 0, flutterlab::cli::engine_runner());
+  auto c = server.client();
+  const json doc = {{"preset", "fig6"},
+                    {"overrides",
+                     {{"kind", "response"},
+                      {"mesh", {{"preset", "coarse"}}},
+                      {"numerics", {{"max_iterations", 200}}},
+                      {"timeline", {{"tbar_end", 0.3}}},
+                      {"output", {{"surface_every_tbar", 0.1}, {"field_snapshots_tbar", {0.1, 0.25}}}}}}};
+  const json job = body_json(post_json(c, "/v1/jobs", doc));
+  const json done = wait_for_job(c, job["id"], is_terminal_state, 120.0);
+  ASSERT_EQ(done["state"], "succeeded") << done.dump().substr(0, 400);
+  const std::string path = "/v1/jobs/" + std::to_string(job["id"].get<long long>()) + "/result";
+  const json result = body_json(c.Get(path.c_str()));
+  ASSERT_TRUE(result["history"].is_object());
+  ASSERT_EQ(result["fields"].size(), 2u);
+  ASSERT_TRUE(result["tables"].contains("surface_history"));
+
+  const json summary = body_json(c.Get((path + "?part=summary").c_str()));
+  EXPECT_EQ(summary["fields_tbar"], json::array({result["fields"][0]["tbar"], result["fields"][1]["tbar"]}));
+  ASSERT_TRUE(summary["history_columns"].is_array());
+  EXPECT_EQ(summary["history_columns"][0], "tbar");
+  for (const auto& [name, column] : result["history"].items()) {
+    const bool listed = std::find(summary["history_columns"].begin(), summary["history_columns"].end(), name) !=
+                        summary["history_columns"].end();
+    const bool numbers = std::any_of(column.begin(), column.end(), [](const json& v) { return v.is_number(); });
+    EXPECT_EQ(listed, numbers) << name;
+  }
+
+  const json history = body_json(c.Get((path + "?part=history").c_str()));
+  EXPECT_EQ(history["part"], "history");
+  EXPECT_EQ(history["history"], result["history"]);
+  EXPECT_EQ(history.size(), 2u) << "only the histories";
+
+  for (const auto& [name, t] : result["tables"].items()) {
+    const json table = body_json(c.Get((path + "?part=table&table=" + name).c_str()));
+    EXPECT_EQ(table["part"], "table");
+    EXPECT_EQ(table["name"], name);
+    EXPECT_EQ(table["table"], t) << name;
+  }
+  auto missing = c.Get((path + "?part=table&table=nope").c_str());
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->status, 404);
+  EXPECT_EQ(json::parse(missing->body)["field"], "table");
+  EXPECT_EQ(c.Get((path + "?part=table").c_str())->status, 400);
+
+  const json fields = body_json(c.Get((path + "?part=fields").c_str()));
+  EXPECT_EQ(fields["fields"], result["fields"]);
+  const json second = body_json(c.Get((path + "?part=fields&snapshot=1").c_str()));
+  ASSERT_EQ(second["fields"].size(), 1u);
+  EXPECT_EQ(second["fields"][0], result["fields"][1]);
+  for (const char* bad : {"2", "-1", "x", ""}) {
+    auto r = c.Get((path + "?part=fields&snapshot=" + bad).c_str());
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 404) << bad;
+  }
 }
 
 TEST(RealEngine, AClassicalFlutterPointIsAnsweredSynchronously) {

@@ -86,7 +86,19 @@ export function job(id) { return request('GET', `/jobs/${encodeURIComponent(id)}
 export function cancelJob(id) { return request('POST', `/jobs/${encodeURIComponent(id)}/cancel`, { body: {} }); }
 export function result(id) { return request('GET', `/jobs/${encodeURIComponent(id)}/result`); }
 /// The result without its histories, fields and table rows (?part=summary): small, for showing first.
-export function resultSummary(id) { return request('GET', `/jobs/${encodeURIComponent(id)}/result?part=summary`); }
+/// Its `history_columns`, `fields_tbar` and each table's `row_count` say what the other parts hold.
+export function resultSummary(id) { return resultPart(id, 'summary'); }
+/// One part of a result: summary, history, table (with table=NAME) or fields (snapshot=K).
+export function resultPart(id, part, params = {}) {
+  const q = new URLSearchParams({ part, ...params });
+  return request('GET', `/jobs/${encodeURIComponent(id)}/result?${q}`);
+}
+/// The time histories only: {tbar: [...], alpha_deg: [...], ...}.
+export async function resultHistory(id) { return (await resultPart(id, 'history')).history; }
+/// One table with its rows: {columns, rows, views}.
+export async function resultTable(id, name) { return (await resultPart(id, 'table', { table: name })).table; }
+/// One flow-field snapshot (0-based, in the order of the summary part's fields_tbar).
+export async function resultField(id, k) { return (await resultPart(id, 'fields', { snapshot: String(k) })).fields[0]; }
 /// The job's run at full scale: {preset: 'paper'} or {full_scale: {chord_ft, altitude_ft, span_ft}}.
 export function fullScale(id, body) { return request('POST', `/jobs/${encodeURIComponent(id)}/full-scale`, { body }); }
 /// The histories as CSV, or with `table` that result table.

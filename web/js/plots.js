@@ -269,36 +269,32 @@ function historyMarks(panel, results) {
   return marks;
 }
 
-/// The history panels for one result, or two overlaid (b dashed). Returns the uPlot instances.
-/// Lets the browser paint and handle input between two plots: each plot is its own short task, so
-/// a result with many panels does not block the page (Lighthouse's total blocking time).
-export const yieldToBrowser = () => new Promise((ok) => setTimeout(ok, 0));
+/// The history panels a result has (or two results have): those with a column that holds numbers.
+/// `columns`: per result, the names of its history columns with numbers (?part=summary's
+/// `history_columns`), so the panels can be laid out before the histories are fetched.
+export function historyPanels(...columns) {
+  const have = new Set(columns.flat().filter(Boolean));
+  return HISTORY_PANELS.filter((p) => p.series.some((c) => have.has(c)));
+}
 
-/// `stillWanted()` false stops the drawing (another result was asked for meanwhile).
-export async function historyPlots(host, a, b, names = ['A', 'B'], paper = [], stillWanted = () => true) {
-  host.textContent = '';
-  const plots = [];
+/// One history panel for one result, or two overlaid (b dashed): `a`, `b` are {history, summary,
+/// case}. `paper`: the preset's published figures (their instants go on the pitch panel). Returns
+/// the uPlot, or null when neither result has the panel's columns.
+export function historyPanelPlot(host, panel, a, b, names = ['A', 'B'], paper = []) {
   const results = b ? [[a, names[0]], [b, names[1]]] : [[a, '']];
   // The paper's instants (a preset's published figures) on the pitch panel.
   const paperMarks = paper.filter((f) => ['tbar_half_start', 'tbar_half_end', 'learning_end_tbar', 'perturbation_tbar'].includes(f.summary))
     .map((f) => ({ label: `the paper: ${f.summary.replaceAll('_', ' ')} ${fmt(f.value)}`, x: f.value, y: null }));
-  for (const panel of HISTORY_PANELS) {
-    const cols = panel.series.filter((c) => finiteCount(a.history?.[c]) > 0 || (b && finiteCount(b.history?.[c]) > 0));
-    if (!cols.length) continue;
-    const sets = [{ x: a.history.tbar, ys: cols.map((c) => a.history[c] || []) }];
-    const series = cols.map((c, i) => ({ label: `${LABELS[c] ?? c}${b ? ` (${names[0]})` : ''}`, color: COLORS[i] }));
-    if (b && b.history?.tbar) {
-      sets.push({ x: b.history.tbar, ys: cols.map((c) => b.history[c] || []) });
-      cols.forEach((c, i) => series.push({ label: `${LABELS[c] ?? c} (${names[1]})`, color: B_COLORS[i % 2], dash: [6, 4] }));
-    }
-    await yieldToBrowser();
-    if (!stillWanted()) return plots;
-    const cell = el('div', { 'data-panel': panel.key });
-    host.append(cell);
-    plots.push(linePlot(cell, { title: panel.title, xLabel: 'τ̄ = ω_α t / 2π', yLabel: panel.y, data: alignOnX(sets), series,
-      marks: [...historyMarks(panel, results), ...(panel.key === 'alpha' ? paperMarks : [])] }));
+  const cols = panel.series.filter((c) => finiteCount(a.history?.[c]) > 0 || (b && finiteCount(b.history?.[c]) > 0));
+  if (!cols.length || !Array.isArray(a.history?.tbar)) return null;
+  const sets = [{ x: a.history.tbar, ys: cols.map((c) => a.history[c] || []) }];
+  const series = cols.map((c, i) => ({ label: `${LABELS[c] ?? c}${b ? ` (${names[0]})` : ''}`, color: COLORS[i] }));
+  if (b && b.history?.tbar) {
+    sets.push({ x: b.history.tbar, ys: cols.map((c) => b.history[c] || []) });
+    cols.forEach((c, i) => series.push({ label: `${LABELS[c] ?? c} (${names[1]})`, color: B_COLORS[i % 2], dash: [6, 4] }));
   }
-  return plots;
+  return linePlot(host, { title: panel.title, xLabel: 'τ̄ = ω_α t / 2π', yLabel: panel.y, data: alignOnX(sets), series,
+    marks: [...historyMarks(panel, results), ...(panel.key === 'alpha' ? paperMarks : [])] });
 }
 
 /// One view a table declares (the engine's TableView: x, y columns with labels and units, a series

@@ -5,13 +5,13 @@
 import * as api from './api.js';
 import { el, fmt, saveText } from './common.js';
 import { jobView } from './jobs.js';
-import { historyPlots, viewPlot, mapPlot, linePlot, fieldPlot, yieldToBrowser, COLORS } from './plots.js';
+import { historyPanels, historyPanelPlot, viewPlot, mapPlot, linePlot, fieldPlot, COLORS } from './plots.js';
 
 const $ = (id) => document.getElementById(id);
 
 let summaryFields = new Map();  // name -> {unit, description, at_case_field}
 let presetList = null;           // GET /v1/presets, for the paper's published figures
-let shown = 0;                   // how many times show() was called: a later call stops an earlier one's drawing
+let shown = 0;                   // how many times show() was called: a later call stops an earlier one's loading
 
 /// The preset whose case this result ran, apart from the resolution (mesh, numerics, output): its
 /// published figures are the paper's for this result.
@@ -74,22 +74,126 @@ function summaryTable(a, b) {
     ...(b?.notes || []).map((n) => el('li', { text: `B: ${n}` }))]);
 }
 
-/// A table behind a <details>: its rows (the first 500) are made when it is first opened.
-function tableHtml(name, t, tag, onCsv) {
+// --- one result as the page loads it ------------------------------------------------------------
+/// The summary part at once (`doc`: ?part=summary, small), the rest fetched when a panel needs it,
+/// each piece once: the histories (?part=history), a table (?part=table), a flow-field snapshot
+/// (?part=fields&snapshot=K), the whole result (the JSON download).
+function resultData(id, doc) {
+  const cache = new Map();
+  const once = (key, load) => {
+    if (!cache.has(key)) {
+      const p = load();
+      cache.set(key, p);
+      p.catch(() => cache.delete(key));  // a failed fetch is tried again next time
+    }
+    return cache.get(key);
+  };
+  return {
+    id, doc,
+    history: () => once('history', () => api.resultHistory(id)),
+    table: (name) => once(`table:${name}`, () => api.resultTable(id, name)),
+    field: (k) => once(`field:${k}`, () => api.resultField(id, k)),
+    whole: () => once('whole', () => api.result(id)),
+  };
+}
+
+const hasHistory = (doc) => (doc?.history_rows ?? 0) > 0 && (doc?.history_columns?.length ?? 0) > 0;
+
+// --- panels drawn when they come near the screen ---------------------------------------------------
+/// Every plot is a placeholder of about its size until it comes within LAZY_MARGIN of the screen;
+/// then its data are fetched (beside the other panels' fetches) and it is drawn when the browser is
+/// idle, one plot per task, so neither the first screen nor a scroll waits for plots out of sight.
+/// `[data-lazy]` is pending, loading, drawn or failed; `body[data-drawn]` says all are drawn.
+const LAZY_MARGIN = '300px 0px';
+let lazy = null;  // this show()'s observer and draw queue; a later show() replaces it
+
+function resetLazy() {
+  lazy?.observer.disconnect();
+  const state = { draws: [], drawing: false, observer: null };
+  state.observer = new IntersectionObserver((entries) => {
+    for (const e of entries) {
+      if (!e.isIntersecting) continue;
+      state.observer.unobserve(e.target);
+      loadPanel(state, e.target);
+    }
+  }, { rootMargin: LAZY_MARGIN });
+  lazy = state;
+}
+
+/// The browser's next idle moment (or the next task where there is no requestIdleCallback).
+const idle = () => new Promise((ok) => (window.requestIdleCallback ? requestIdleCallback(() => ok(), { timeout: 250 }) : setTimeout(ok, 0)));
+
+function lazyCount() {
+  const n = document.querySelectorAll('#out [data-lazy="pending"], #out [data-lazy="loading"]').length;
+  if (n) delete document.body.dataset.drawn;
+  else document.body.dataset.drawn = 'true';
+}
+
+/// `cell` is drawn by draw(await load()) once it is near the screen.
+function lazyPanel(cell, load, draw) {
+  cell.dataset.lazy = 'pending';
+  cell.classList.add('lazy');
+  cell.lazyPanel = { load, draw };
+  lazy.observer.observe(cell);
+}
+
+function loadPanel(state, cell) {
+  cell.dataset.lazy = 'loading';
+  cell.lazyPanel.load().then((data) => {
+    state.draws.push(() => {
+      if (cell.isConnected) cell.lazyPanel.draw(data);
+      cell.dataset.lazy = 'drawn';
+    });
+    if (!state.drawing) drawQueued(state);
+  }, (err) => {
+    if (state !== lazy) return;
+    cell.dataset.lazy = 'failed';
+    cell.replaceChildren(el('p', { class: 'banner error', text: `Could not load this panel: ${err.message}` }));
+    lazyCount();
+  });
+}
+
+async function drawQueued(state) {
+  state.drawing = true;
+  while (state.draws.length) {
+    await idle();
+    if (state !== lazy) return;  // another result was asked for meanwhile
+    state.draws.shift()();
+    lazyCount();
+  }
+  state.drawing = false;
+}
+
+// --- the tables ---------------------------------------------------------------------------------
+/// A table behind a <details>: its rows (the first 500) are fetched and made when it is first opened.
+function tableHtml(name, t, tag, data, onCsv) {
   const body = el('tbody');
   const table = el('table', { class: 'data small' },
     el('thead', {}, el('tr', {}, t.columns.map((c) => el('th', { class: 'num', text: c })))), body);
-  const fill = () => {
-    if (body.childElementCount) return;
-    body.append(...t.rows.slice(0, 500).map((r) => el('tr', {}, r.map((v) => el('td', { class: 'num', text: fmt(v, 5) })))));
+  const rows = t.row_count ?? t.rows.length;
+  let filled = false;
+  const fill = async () => {
+    if (filled || !details.open) return;
+    filled = true;
+    body.replaceChildren(el('tr', {}, el('td', { class: 'muted', colspan: t.columns.length, text: 'loading…' })));
+    try {
+      const full = t.rows.length || !rows ? t : await data.table(name);
+      body.replaceChildren(...full.rows.slice(0, 500).map((r) => el('tr', {}, r.map((v) => el('td', { class: 'num', text: fmt(v, 5) })))));
+      details.dataset.filled = 'true';
+    } catch (err) {
+      filled = false;
+      body.replaceChildren(el('tr', {}, el('td', { class: 'banner error', colspan: t.columns.length, text: `Could not load the table: ${err.message}` })));
+    }
   };
-  return el('details', { 'data-table': name, 'data-result': tag || 'A', ontoggle: fill },
-    el('summary', { text: `${tag ? `${tag}: ` : ''}table ${name} (${t.rows.length} rows × ${t.columns.length} columns)` }),
+  const details = el('details', { 'data-table': name, 'data-result': tag || 'A', ontoggle: fill },
+    el('summary', { text: `${tag ? `${tag}: ` : ''}table ${name} (${rows} rows × ${t.columns.length} columns)` }),
     el('button', { type: 'button', class: 'table-csv', text: `Download ${name}.csv`, onclick: onCsv }),
     el('div', { class: 'table-scroll' }, table));
+  return details;
 }
 
 const isTable = (t) => t && Array.isArray(t.columns) && Array.isArray(t.rows);
+const rowCount = (t) => t.row_count ?? t.rows.length;
 
 /// The tables of one or two results in the order the engine made them (`table_order`; a JSON object
 /// has none), then any others.
@@ -103,36 +207,47 @@ function tableNames(...results) {
   return names;
 }
 
-/// Every view of every table (the engine declares them): A's and B's tables of the same name on one
-/// plot, B dashed; a table only one result has is drawn for it alone.
-async function tablePlots(a, b, stillWanted) {
+/// What one view of a table needs, for one result: the table's rows, the other tables its marks
+/// read (the shocks at a frame) and, for a view drawn frame by frame, the histories (the pitch angle
+/// at the frame).
+async function viewSet(data, name, view, tag) {
+  const others = [...new Set((view.marks || []).map((m) => m.x_table).filter((t) => t && data.doc.tables?.[t]))];
+  const [table, history, ...otherTables] = await Promise.all([data.table(name),
+    view.frame_column && hasHistory(data.doc) ? data.history() : null, ...others.map((t) => data.table(t))]);
+  return { table, summary: data.doc.summary, tables: Object.fromEntries(others.map((t, k) => [t, otherTables[k]])),
+    history: history || undefined, tag };
+}
+
+/// Every view of every table (the engine declares them), each a panel drawn when it is near the
+/// screen: A's and B's tables of the same name on one plot, B dashed; a table only one result has is
+/// drawn for it alone.
+function tablePlots(A, B) {
   const host = $('table-plots');
   host.textContent = '';
-  const names = tableNames(a, b);
-  for (const name of names) {
-    const sets = [[a, 'A'], [b, 'B']].filter(([r]) => r && isTable(r.tables?.[name]) && r.tables[name].rows.length)
-      .map(([r, tag]) => ({ table: r.tables[name], summary: r.summary, tables: r.tables, history: r.history, tag: b ? tag : '' }));
+  for (const name of tableNames(A.doc, B?.doc)) {
+    const sets = [[A, 'A'], [B, 'B']].filter(([r]) => r && isTable(r.doc.tables?.[name]) && rowCount(r.doc.tables[name]))
+      .map(([r, tag]) => ({ data: r, tag: B ? tag : '' }));
     if (!sets.length) continue;
-    const views = sets[0].table.views || [];
+    const views = sets[0].data.doc.tables[name].views || [];
     if (!views.length) {
       host.append(el('p', { class: 'muted small', 'data-table-plot': name, text: `table ${name}: no view declared (a result from an engine before views); see the table below` }));
       continue;
     }
     for (const [k, view] of views.entries()) {
-      await yieldToBrowser();
-      if (!stillWanted()) return;
       if (view.style === 'map') {
         for (const set of sets) {
-          const cell = el('div', { 'data-table-plot': name, 'data-view': String(k) });
+          const cell = el('div', { 'data-table-plot': name, 'data-view': String(k), class: 'lazy-map' });
           host.append(cell);
-          mapView(cell, set, view);
+          lazyPanel(cell, () => viewSet(set.data, name, view, set.tag), (s) => mapView(cell, s, view));
         }
         continue;
       }
-      const cell = el('div', { 'data-table-plot': name, 'data-view': String(k) });
+      const cell = el('div', { 'data-table-plot': name, 'data-view': String(k), class: view.frame_column ? 'lazy-frame' : '' });
       host.append(cell);
-      if (view.frame_column) frameView(cell, view, sets);
-      else if (!viewPlot(cell, view, sets)) cell.remove();
+      lazyPanel(cell, () => Promise.all(sets.map((set) => viewSet(set.data, name, view, set.tag))), (loaded) => {
+        if (view.frame_column) frameView(cell, view, loaded);
+        else if (!viewPlot(cell, view, loaded)) cell.remove();
+      });
     }
   }
 }
@@ -143,10 +258,21 @@ async function tablePlots(a, b, stillWanted) {
 function frameView(cell, view, sets) {
   const fi = sets[0].table.columns.indexOf(view.frame_column);
   const frames = [...new Set(sets[0].table.rows.map((r) => r[fi]))].sort((p, q) => p - q);
-  const ys = sets.flatMap((s) => view.y.map((a) => s.table.columns.indexOf(a.column))
-    .flatMap((yi) => s.table.rows.map((r) => r[yi]))).filter((v) => typeof v === 'number');
-  const pad = 0.05 * (Math.max(...ys) - Math.min(...ys) || 1);
-  const yRange = [Math.min(...ys) - pad, Math.max(...ys) + pad];
+  let lo = Infinity; let hi = -Infinity;
+  for (const s of sets) {
+    for (const a of view.y) {
+      const yi = s.table.columns.indexOf(a.column);
+      for (const r of s.table.rows) if (typeof r[yi] === 'number') { lo = Math.min(lo, r[yi]); hi = Math.max(hi, r[yi]); }
+    }
+  }
+  const pad = 0.05 * (hi - lo || 1);
+  const yRange = [lo - pad, hi + pad];
+  // Each result's rows by frame, once (not filtered again at every step of the slider).
+  const byFrame = sets.map((s) => {
+    const m = new Map();
+    for (const r of s.table.rows) { if (!m.has(r[fi])) m.set(r[fi], []); m.get(r[fi]).push(r); }
+    return m;
+  });
   const slider = el('input', { type: 'range', class: 'frame-slider', min: 0, max: frames.length - 1, step: 1, value: 0,
     'aria-label': `${view.frame_column} of the frame` });
   const readout = el('span', { class: 'small frame-readout', 'aria-live': 'polite' });
@@ -161,10 +287,10 @@ function frameView(cell, view, sets) {
   };
   const draw = () => {
     const t = frames[Number(slider.value)];
-    const frameSets = sets.map((s) => {
-      const own = [...new Set(s.table.rows.map((r) => r[fi]))];
+    const frameSets = sets.map((s, k) => {
+      const own = [...byFrame[k].keys()];
       const near = own.reduce((p, q) => (Math.abs(q - t) < Math.abs(p - t) ? q : p), own[0]);
-      return { ...s, frame: near, table: { ...s.table, rows: s.table.rows.filter((r) => r[fi] === near) } };
+      return { ...s, frame: near, table: { ...s.table, rows: byFrame[k].get(near) || [] } };
     });
     const plot = viewPlot(plotHost, { ...view, title: `${view.title}, τ̄ = ${fmt(t)}` }, frameSets, { yRange });
     const box = plotHost.querySelector('.plot');
@@ -180,31 +306,42 @@ function frameView(cell, view, sets) {
     if (timer) { clearInterval(timer); timer = null; play.textContent = 'Play'; return; }
     play.textContent = 'Pause';
     timer = setInterval(() => {
+      if (!cell.isConnected) { clearInterval(timer); timer = null; return; }
       slider.value = String((Number(slider.value) + 1) % frames.length);
       draw();
     }, 250);
   });
   slider.addEventListener('input', draw);
-  cell.append(el('div', { class: 'frame-controls' }, el('label', { text: `${view.frame_column} ` }, slider), play, readout), plotHost);
+  cell.replaceChildren(el('div', { class: 'frame-controls' }, el('label', { text: `${view.frame_column} ` }, slider), play, readout), plotHost);
   draw();
 }
 
-/// The flow-field snapshots of an Euler result: a Mach (or Cp) contour picture with its colour bar.
-function fieldsView(r) {
+/// The flow-field snapshots of an Euler result: a Mach (or Cp) contour picture with its colour bar;
+/// each snapshot is fetched when it is first shown.
+function fieldsView(A) {
   const host = $('fields');
   host.textContent = '';
-  const snaps = Array.isArray(r.fields) ? r.fields : [];
-  $('fields-section').hidden = !snaps.length;
-  if (!snaps.length) return;
-  const pick = el('select', { id: 'field-snapshot', 'aria-label': 'snapshot' }, snaps.map((f, k) => el('option', { value: String(k), text: `τ̄ ${fmt(f.tbar)}` })));
+  const tbars = Array.isArray(A.doc.fields_tbar) ? A.doc.fields_tbar : [];
+  $('fields-section').hidden = !tbars.length;
+  if (!tbars.length) return;
+  const pick = el('select', { id: 'field-snapshot', 'aria-label': 'snapshot' }, tbars.map((t, k) => el('option', { value: String(k), text: `τ̄ ${fmt(t)}` })));
   const variable = el('select', { id: 'field-variable', 'aria-label': 'variable' },
     el('option', { value: 'mach', text: 'Mach number' }), el('option', { value: 'cp', text: 'pressure coefficient Cp' }));
-  const plotHost = el('div');
-  const draw = () => fieldPlot(plotHost, snaps[Number(pick.value)], { variable: variable.value, step: variable.value === 'mach' ? 0.05 : 0.1 });
-  pick.addEventListener('change', draw);
-  variable.addEventListener('change', draw);
+  const plotHost = el('div', { class: 'lazy-field' });
+  const drawSnap = (snap) => fieldPlot(plotHost, snap, { variable: variable.value, step: variable.value === 'mach' ? 0.05 : 0.1 });
+  const redraw = async () => {
+    const k = pick.value;
+    try {
+      const snap = await A.field(Number(k));
+      if (pick.value === k) drawSnap(snap);
+    } catch (err) {
+      plotHost.replaceChildren(el('p', { class: 'banner error', text: `Could not load the snapshot: ${err.message}` }));
+    }
+  };
+  pick.addEventListener('change', redraw);
+  variable.addEventListener('change', redraw);
   host.append(el('div', { class: 'frame-controls' }, el('label', { text: 'snapshot ' }, pick), ' ', el('label', { text: 'show ' }, variable)), plotHost);
-  draw();
+  lazyPanel(plotHost, () => A.field(Number(pick.value)), drawSnap);
 }
 
 function mapView(cell, set, view) {
@@ -213,35 +350,49 @@ function mapView(cell, set, view) {
   const plotHost = el('div');
   const draw = () => mapPlot(plotHost, set.table, { x: view.x.column, y: view.y[0].column, value: pick.value,
     xLabel: view.x.label, yLabel: view.y[0].label, title: `${view.title}${set.tag ? ` (${set.tag})` : ''}` });
-  cell.append(el('label', { text: 'colour by ' }, pick), plotHost);
+  cell.replaceChildren(el('label', { text: 'colour by ' }, pick), plotHost);
   pick.addEventListener('change', draw);
   draw();
 }
 
-function tablesList(a, b, idA, idB) {
+/// The history panels (the paper's figure layout), each drawn when it is near the screen from the
+/// histories (?part=history, fetched once for all of them).
+function historyPanelsView(A, B, paper) {
+  const host = $('plots');
+  host.textContent = '';
+  for (const panel of historyPanels(A.doc.history_columns, B && hasHistory(B.doc) ? B.doc.history_columns : [])) {
+    const cell = el('div', { 'data-panel': panel.key });
+    host.append(cell);
+    const part = (data) => (data && hasHistory(data.doc) ? data.history().then((history) => ({ history, summary: data.doc.summary, case: data.doc.case })) : null);
+    lazyPanel(cell, () => Promise.all([part(A), part(B)]), ([a, b]) => {
+      if (!historyPanelPlot(cell, panel, a, b, ['A', 'B'], paper)) cell.remove();
+    });
+  }
+}
+
+function tablesList(A, B) {
   const out = [];
-  for (const [r, id, tag] of [[a, idA, b ? 'A' : ''], [b, idB, 'B']]) {
+  for (const [r, tag] of [[A, B ? 'A' : ''], [B, 'B']]) {
     if (!r) continue;
-    for (const n of tableNames(r)) {
-      const t = r.tables[n];
-      out.push(tableHtml(n, t, tag, () => download(() => api.resultCsv(id, n), `${n}-${id}.csv`)));
+    for (const n of tableNames(r.doc)) {
+      out.push(tableHtml(n, r.doc.tables[n], tag, r, () => download(() => api.resultCsv(r.id, n), `${n}-${r.id}.csv`)));
     }
   }
   $('tables').replaceChildren(...out);
 }
 
-/// JSON (the whole result, once loaded), the histories as CSV when there are any, and a CSV per table
-/// (the API's ?table=NAME): made from the summary part, so they are there before the plots.
-function downloadButtons(r, id, whole) {
-  const hasHistory = (r.history_rows ?? r.history?.tbar?.length ?? 0) > 0;
+/// JSON (the whole result, fetched when asked for), the histories as CSV when there are any, and a
+/// CSV per table (the API's ?table=NAME): made from the summary part.
+function downloadButtons(A) {
+  const { doc, id } = A;
   $('downloads').replaceChildren(...[
-    el('button', { type: 'button', text: 'Download JSON', onclick: async () => saveText(JSON.stringify((await whole)[0], null, 2), `result-${id}.json`, 'application/json') }),
-    hasHistory ? el('button', { type: 'button', id: 'csv-history', text: 'Download CSV', onclick: () => download(() => api.resultCsv(id), `history-${id}.csv`) }) : null,
-    ...tableNames(r).map((n) => el('button', { type: 'button', class: 'csv-table', 'data-table': n, text: `CSV ${n}`, onclick: () => download(() => api.resultCsv(id, n), `${n}-${id}.csv`) }))].filter(Boolean));
+    el('button', { type: 'button', text: 'Download JSON', onclick: () => download(async () => JSON.stringify(await A.whole(), null, 2), `result-${id}.json`, 'application/json') }),
+    hasHistory(doc) ? el('button', { type: 'button', id: 'csv-history', text: 'Download CSV', onclick: () => download(() => api.resultCsv(id), `history-${id}.csv`) }) : null,
+    ...tableNames(doc).map((n) => el('button', { type: 'button', class: 'csv-table', 'data-table': n, text: `CSV ${n}`, onclick: () => download(() => api.resultCsv(id, n), `${n}-${id}.csv`) }))].filter(Boolean));
 }
 
-async function download(fetchText, filename) {
-  try { saveText(await fetchText(), filename, 'text/csv'); } catch (err) { $('pick-banner').textContent = err.message; $('pick-banner').className = 'banner error'; }
+async function download(fetchText, filename, type = 'text/csv') {
+  try { saveText(await fetchText(), filename, type); } catch (err) { $('pick-banner').textContent = err.message; $('pick-banner').className = 'banner error'; }
 }
 
 function describe(r) {
@@ -250,15 +401,15 @@ function describe(r) {
     c.speed?.ubar !== undefined && `Ubar ${c.speed.ubar}`, c.structure?.mu !== undefined && `mu ${c.structure.mu}`].filter(Boolean).join(' · ');
 }
 
+/// The summary parts first (the summary, the paper's figures, the downloads, the table list), then
+/// every plot as a placeholder drawn when it comes near the screen.
 async function show(idA, idB) {
   $('pick-banner').textContent = '';
   $('pick-banner').className = 'banner';
-  let a; let b = null;
   const generation = ++shown;
-  const stillWanted = () => generation === shown;
-  // The whole result(s) start loading at once; their summary parts (small) are shown first.
-  const whole = Promise.all([api.result(idA), idB ? api.result(idB) : Promise.resolve(null)]);
-  whole.catch(() => {});  // awaited below
+  delete document.body.dataset.ready;
+  delete document.body.dataset.drawn;
+  let a; let b;
   try {
     const [ra, rb, fields, presets] = await Promise.all([api.resultSummary(idA), idB ? api.resultSummary(idB) : Promise.resolve(null),
       summaryFields.size ? null : api.summaryFields().catch(() => []), presetList ? null : api.presets().catch(() => [])]);
@@ -266,39 +417,30 @@ async function show(idA, idB) {
     if (fields) summaryFields = new Map(fields.map((f) => [f.name, f]));
     if (presets) presetList = presets;
   } catch (err) {
+    if (generation !== shown) return;
     $('pick-banner').textContent = `Could not load the result: ${err.message}`;
     $('pick-banner').className = 'banner error';
     return;
   }
-  if (!stillWanted()) return;
+  if (generation !== shown) return;
+  const A = resultData(idA, a);
+  const B = b ? resultData(idB, b) : null;
   $('out').hidden = false;
   $('title').textContent = b ? `A ${idA.slice(0, 12)} against B ${idB.slice(0, 12)}` : `Result ${idA.slice(0, 12)}`;
   $('subtitle').textContent = `A: ${describe(a)} · engine ${a.engine_version || '?'}${b ? ` — B: ${describe(b)}` : ''}`;
   $('plots-legend').textContent = b ? 'Solid lines: A; dashed: B. Drag across a plot to zoom, double-click to reset.' : 'Drag across a plot to zoom, double-click to reset.';
-  delete document.body.dataset.ready;
   summaryTable(a, b);
   const preset = matchingPreset(a);
   paperTable(a, preset);
-  downloadButtons(a, idA, whole);
-  try {
-    [a, b] = await whole;
-  } catch (err) {
-    $('pick-banner').textContent = `Could not load the result: ${err.message}`;
-    $('pick-banner').className = 'banner error';
-    return;
-  }
-  if (!stillWanted()) return;
-  const hasHistory = (r) => Array.isArray(r?.history?.tbar) && r.history.tbar.length > 0;
-  $('plots-section').hidden = !hasHistory(a);
-  $('plots').replaceChildren();
-  $('table-plots').replaceChildren();
-  tablesList(a, b, idA, idB);
+  downloadButtons(A);
+  tablesList(A, B);
   setUpFullScale(idA, a);
-  // The plots last, one short task each: the summary and the downloads are there at once.
-  if (hasHistory(a)) await historyPlots($('plots'), a, b, ['A', 'B'], preset?.paper || [], stillWanted);
-  await tablePlots(a, b, stillWanted);
-  if (!stillWanted()) return;
-  fieldsView(a);
+  resetLazy();
+  $('plots-section').hidden = !hasHistory(a);
+  historyPanelsView(A, B, preset?.paper || []);
+  tablePlots(A, B);
+  fieldsView(A);
+  lazyCount();
   document.body.dataset.ready = 'true';
 }
 
@@ -371,8 +513,9 @@ async function convertFullScale(id, body) {
   }
 }
 
-function setUpFullScale(id, result) {
-  const canScale = Array.isArray(result.history?.ch) && result.history.ch.length > 0;
+/// `doc`: the summary part; a result with a hinge-moment history can be scaled.
+function setUpFullScale(id, doc) {
+  const canScale = hasHistory(doc) && doc.history_columns.includes('ch');
   $('full-scale').hidden = !canScale;
   $('fs-out').hidden = true;
   delete $('full-scale').dataset.ready;
