@@ -1762,6 +1762,17 @@ components:
                 - w
               default: w
               x-unit: ""
+            threads:
+              description: "Threads of one Euler run: the residual, smoothing and updates split over grid rows. 0:
+                automatic, the cores the runner leaves the run (flutterlab run: the machine's; a server with W
+                workers: cores / W, at least 1); 1: serial. At most the machine's cores are used. The result
+                is the same to the bit for any count, so it is not part of the result cache key. Unit:
+                threads."
+              type: integer
+              minimum: 0
+              maximum: 32
+              default: 0
+              x-unit: threads
         structure:
           type: object
           additionalProperties: false

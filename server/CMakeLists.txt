@@ -1,11 +1,18 @@
+# flutterlab_parallel: the thread pool the engine's loops split on (engine/core/parallel_rows.hpp);
+# a library of its own so the engine's flow tests link it without the rest of the server.
+file(GLOB parallel_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parallel/*.cpp)
+add_library(flutterlab_parallel STATIC ${parallel_sources})
+target_include_directories(flutterlab_parallel PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(flutterlab_parallel PUBLIC flutterlab_core Threads::Threads PRIVATE flutterlab_warnings)
+
 # flutterlab_server_lib: everything of the executable but main.cpp, so tests link it.
 file(GLOB_RECURSE server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM server_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+list(REMOVE_ITEM server_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${parallel_sources})
 add_library(flutterlab_server_lib STATIC ${server_sources})
 target_include_directories(flutterlab_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(flutterlab_server_lib PUBLIC FLUTTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flutterlab_server_lib
-  PUBLIC flutterlab_engine flutterlab_scaling nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
+  PUBLIC flutterlab_engine flutterlab_parallel flutterlab_scaling nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
          SQLite::SQLite3 OpenSSL::Crypto Threads::Threads
   PRIVATE flutterlab_warnings)
 

@@ -33,9 +33,11 @@ function(flutterlab_test_suite name label)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${relabel})
 endfunction()
 
-foreach(folder core geometry mesh flow structure linear_aero control simulation analysis)
+foreach(folder core geometry mesh structure linear_aero control simulation analysis)
   flutterlab_test_suite(engine_${folder}_tests unit DIRS engine/${folder} LIBS flutterlab_engine)
 endforeach()
+# The flow's tests also run the solver on server/parallel's thread pool (the same bits for any count).
+flutterlab_test_suite(engine_flow_tests unit DIRS engine/flow LIBS flutterlab_engine flutterlab_parallel)
 flutterlab_test_suite(scaling_tests unit DIRS scaling LIBS flutterlab_scaling)
 flutterlab_test_suite(server_tests api DIRS server LIBS flutterlab_server_lib)
 flutterlab_test_suite(validation_tests validation DIRS validation LIBS flutterlab_server_lib)

@@ -1,12 +1,13 @@
 #pragma once
-// How a run talks to whoever started it (DESIGN.md section 1): a progress callback and a
-// cancellation flag. The engine owns no threads; the server passes these in.
+// How a run talks to whoever started it (DESIGN.md section 1): a progress callback, a
+// cancellation flag and the cores it may use. The engine owns no threads; the server passes these in.
 #include <atomic>
 #include <functional>
 #include <limits>
 #include <string>
 
 #include "engine/core/errors.hpp"
+#include "engine/core/parallel_rows.hpp"
 
 namespace flutterlab {
 
@@ -22,6 +23,9 @@ using ProgressCallback = std::function<void(const Progress&)>;
 struct RunControl {
   ProgressCallback on_progress;                 // may be empty
   const std::atomic<bool>* cancel = nullptr;    // may be null
+  // The executor the Euler solver splits its grid loops on (server/parallel's thread pool, sized
+  // by numerics.threads or the cores the runner leaves the run); null: serial. Not owned.
+  ParallelRows* parallel = nullptr;
 
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
   /// Throws Cancelled when the flag is set; call at least once per time step or iteration.
@@ -39,6 +43,7 @@ struct RunControl {
   RunControl part(double lo, double hi, std::string stage, bool own_stages = true) const {
     RunControl c;
     c.cancel = cancel;
+    c.parallel = parallel;
     if (on_progress)
       c.on_progress = [parent = on_progress, lo, hi, name = std::move(stage), own_stages](const Progress& p) {
         Progress q = p;

@@ -25,7 +25,17 @@ EulerResidual::EulerResidual(const mesh::OMesh& mesh, const mesh::EdgeTopology& 
   const std::size_t n = static_cast<std::size_t>(mesh.n_nodes());
   for (Components* c : {&U_, &fx_, &fy_, &lap_i_, &lap_j_}) c->resize(n);
   for (std::vector<double>* a : {&p_, &u_, &v_, &c_, &nu_i_, &nu_j_}) a->assign(n, 0.0);
-  for (RowFaces* r : {&faces_i_, &faces_j_next_, &faces_j_prev_, &no_faces_}) r->resize(static_cast<std::size_t>(ni));
+  no_faces_.resize(static_cast<std::size_t>(ni));
+  set_parallel(nullptr);
+}
+
+void EulerResidual::set_parallel(ParallelRows* parallel) {
+  parallel_ = parallel;
+  const std::size_t chunks = static_cast<std::size_t>(parallel ? parallel->concurrency() : 1);
+  if (chunk_faces_.size() == chunks) return;
+  chunk_faces_.resize(chunks);
+  for (ChunkFaces& c : chunk_faces_)
+    for (RowFaces* r : {&c.i, &c.j_next, &c.j_prev}) r->resize(static_cast<std::size_t>(mesh_->ni()));
 }
 
 namespace {
@@ -118,9 +128,11 @@ void point_at(FaceKernel& k, const EulerResidual::Components& lap, const std::ve
 }  // namespace
 
 // Each node's balance is its faces' in a fixed order: around (i-1 -> i, i -> i+1), then outwards
-// (j-1 -> j, j -> j+1), each face's value computed once for the two nodes it joins.
+// (j-1 -> j, j -> j+1), each face's value computed once per chunk for the two nodes it joins (the
+// j-faces from the row below a chunk's first row once more by that chunk, with the same arithmetic).
 template <bool Lambda, bool Dissipation>
-FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate_rows(const mesh::FaceGeometry& g, Residual& out) const {
+FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate_rows(const mesh::FaceGeometry& g, Residual& out, int j0, int j1,
+                                                           ChunkFaces& faces) const {
   const int ni = mesh_->ni(), nj = mesh_->nj();
   const Index n_i_edges = topo_->n_i_edges;
   FaceKernel k{};
@@ -134,11 +146,18 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate_rows(const mesh::FaceGeome
   k.sweep = g.edge_sweep.data();
   k.k2 = options_.k2, k.k4 = options_.k4, k.k2c = options_.k2_constant;
   const RowFaces* prev = &no_faces_;  // j-faces from the row below (none below the wall)
-  RowFaces* next = &faces_j_next_;
-  RowFaces* spare = &faces_j_prev_;
-  for (int j = 0; j < nj; ++j) {
+  RowFaces* next = &faces.j_next;
+  RowFaces* spare = &faces.j_prev;
+  if (j0 > 0) {  // the j-faces from the row below this chunk
+    const Index base = static_cast<Index>(j0 - 1) * ni;
+    point_at(k, lap_j_, nu_j_, *spare);
+#pragma GCC ivdep
+    for (Index i = 0; i < ni; ++i) k.face<Lambda, Dissipation>(base + i, base + i + ni, n_i_edges + base + i, i);
+    prev = spare;  // as after a row of the loop below: `next` free, `spare` the buffer `prev` is
+  }
+  for (int j = j0; j < j1; ++j) {
     const Index base = static_cast<Index>(j) * ni;
-    point_at(k, lap_i_, nu_i_, faces_i_);
+    point_at(k, lap_i_, nu_i_, faces.i);
 #pragma GCC ivdep
     for (Index i = 0; i + 1 < ni; ++i) k.face<Lambda, Dissipation>(base + i, base + i + 1, base + i, i);
     k.face<Lambda, Dissipation>(base + ni - 1, base, base + ni - 1, ni - 1);
@@ -149,7 +168,7 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate_rows(const mesh::FaceGeome
       for (Index i = 0; i < ni; ++i) k.face<Lambda, Dissipation>(base + i, base + i + ni, n_i_edges + base + i, i);
       up = next;
     }
-    const RowFaces& around = faces_i_;
+    const RowFaces& around = faces.i;
     auto node = [&](Index i, Index im) {
       Conserved& f = out.flux[base + i];
       for (int q = 0; q < 4; ++q)
@@ -173,74 +192,96 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate_rows(const mesh::FaceGeome
   }
 }
 
-FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_dissipation,
+// 1. Components, primitive variables and the nodes' physical fluxes of rows [j0, j1); with
+//    dissipation also the undivided second differences and pressure sensors around (i).
+FLUTTERLAB_VECTOR_CLONES void EulerResidual::node_arrays(const std::vector<Conserved>& U, bool with_spectral_radius,
+                                                         bool with_dissipation, int j0, int j1) const {
+  const int ni = mesh_->ni(), nj = mesh_->nj();
+  const std::size_t n0 = static_cast<std::size_t>(j0) * ni, n1 = static_cast<std::size_t>(j1) * ni;
+  double *U0 = U_.q[0].data(), *U1 = U_.q[1].data(), *U2 = U_.q[2].data(), *U3 = U_.q[3].data();
+  double *u = u_.data(), *v = v_.data(), *p = p_.data(), *c = c_.data();
+  double *fx0 = fx_.q[0].data(), *fx1 = fx_.q[1].data(), *fx2 = fx_.q[2].data(), *fx3 = fx_.q[3].data();
+  double *fy0 = fy_.q[0].data(), *fy1 = fy_.q[1].data(), *fy2 = fy_.q[2].data(), *fy3 = fy_.q[3].data();
+#pragma GCC ivdep
+  for (std::size_t n = n0; n < n1; ++n) {
+    const double r = U[n][0], ru = U[n][1], rv = U[n][2], E = U[n][3];
+    U0[n] = r, U1[n] = ru, U2[n] = rv, U3[n] = E;
+    const double un = ru / r, vn = rv / r;
+    const double pn = (gamma_gas - 1.0) * (E - 0.5 * r * (un * un + vn * vn));
+    u[n] = un, v[n] = vn, p[n] = pn;
+    fx0[n] = ru, fx1[n] = ru * un + pn, fx2[n] = ru * vn, fx3[n] = (E + pn) * un;
+    fy0[n] = rv, fy1[n] = rv * un, fy2[n] = rv * vn + pn, fy3[n] = (E + pn) * vn;
+  }
+  // Sound speeds: every node's for the spectral radii, else only the boundary rows' (the
+  // Riemann far field). A square root per node is a fifth of the flux-only evaluation.
+  auto sound_speeds = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n) c[n] = std::sqrt(gamma_gas * std::abs(p[n]) / U0[n]);
+  };
+  if (with_spectral_radius) {
+    sound_speeds(n0, n1);
+  } else {
+    if (j0 == 0) sound_speeds(0, static_cast<std::size_t>(ni));
+    if (j1 == nj) sound_speeds(static_cast<std::size_t>(nj - 1) * ni, n1);
+  }
+  if (!with_dissipation) return;
+  auto along = [&](Components& lap, std::vector<double>& nu, Index n, Index a, Index b) {  // a, b: n's neighbours
+    for (int q = 0; q < 4; ++q) lap.q[q][n] = U_.q[q][b] - 2.0 * U_.q[q][n] + U_.q[q][a];
+    nu[n] = std::abs(p[b] - 2.0 * p[n] + p[a]) / (p[b] + 2.0 * p[n] + p[a]);
+  };
+  for (int j = j0; j < j1; ++j) {
+    const Index base = static_cast<Index>(j) * ni;
+    along(lap_i_, nu_i_, base, base + ni - 1, base + 1);  // around the O
+#pragma GCC ivdep
+    for (Index n = base + 1; n < base + ni - 1; ++n) along(lap_i_, nu_i_, n, n - 1, n + 1);
+    along(lap_i_, nu_i_, base + ni - 1, base + ni - 2, base);
+  }
+}
+
+// 2. The same outwards (j) for rows [j0, j1), from the node arrays of the rows beside them; at the
+//    wall and the far field the j-line's stay zero (set at construction).
+FLUTTERLAB_VECTOR_CLONES void EulerResidual::j_differences(int j0, int j1) const {
+  const int ni = mesh_->ni(), nj = mesh_->nj();
+  const double* p = p_.data();
+  auto along = [&](Components& lap, std::vector<double>& nu, Index n, Index a, Index b) {
+    for (int q = 0; q < 4; ++q) lap.q[q][n] = U_.q[q][b] - 2.0 * U_.q[q][n] + U_.q[q][a];
+    nu[n] = std::abs(p[b] - 2.0 * p[n] + p[a]) / (p[b] + 2.0 * p[n] + p[a]);
+  };
+  const Index n0 = static_cast<Index>(std::max(j0, 1)) * ni, n1 = static_cast<Index>(std::min(j1, nj - 1)) * ni;
+#pragma GCC ivdep
+  for (Index n = n0; n < n1; ++n) along(lap_j_, nu_j_, n, n - ni, n + ni);
+}
+
+void EulerResidual::evaluate(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_dissipation,
                              Residual& out, bool with_spectral_radius) const {
   with_spectral_radius = with_spectral_radius || with_dissipation;
-  const mesh::OMesh& m = *mesh_;
-  const int ni = m.ni(), nj = m.nj();
+  const int ni = mesh_->ni(), nj = mesh_->nj();
   const std::size_t nn = U.size();
   out.flux.resize(nn);
   if (with_spectral_radius) out.spectral_radius.resize(nn);
   if (with_dissipation) out.dissipation.resize(nn);
 
-  // 1. Components, primitive variables and the nodes' physical fluxes.
-  {
-    double *U0 = U_.q[0].data(), *U1 = U_.q[1].data(), *U2 = U_.q[2].data(), *U3 = U_.q[3].data();
-    double *u = u_.data(), *v = v_.data(), *p = p_.data(), *c = c_.data();
-    double *fx0 = fx_.q[0].data(), *fx1 = fx_.q[1].data(), *fx2 = fx_.q[2].data(), *fx3 = fx_.q[3].data();
-    double *fy0 = fy_.q[0].data(), *fy1 = fy_.q[1].data(), *fy2 = fy_.q[2].data(), *fy3 = fy_.q[3].data();
-#pragma GCC ivdep
-    for (std::size_t n = 0; n < nn; ++n) {
-      const double r = U[n][0], ru = U[n][1], rv = U[n][2], E = U[n][3];
-      U0[n] = r, U1[n] = ru, U2[n] = rv, U3[n] = E;
-      const double un = ru / r, vn = rv / r;
-      const double pn = (gamma_gas - 1.0) * (E - 0.5 * r * (un * un + vn * vn));
-      u[n] = un, v[n] = vn, p[n] = pn;
-      fx0[n] = ru, fx1[n] = ru * un + pn, fx2[n] = ru * vn, fx3[n] = (E + pn) * un;
-      fy0[n] = rv, fy1[n] = rv * un, fy2[n] = rv * vn + pn, fy3[n] = (E + pn) * vn;
-    }
-    // Sound speeds: every node's for the spectral radii, else only the boundary rows' (the
-    // Riemann far field). A square root per node is a fifth of the flux-only evaluation.
-    auto sound_speeds = [&](Index begin, Index end) {
-      for (Index n = begin; n < end; ++n) c[n] = std::sqrt(gamma_gas * std::abs(p[n]) / U0[n]);
-    };
-    if (with_spectral_radius) {
-      sound_speeds(0, static_cast<Index>(nn));
-    } else {
-      sound_speeds(0, ni);
-      sound_speeds(static_cast<Index>(nn) - ni, static_cast<Index>(nn));
-    }
-  }
-
-  // 2. Undivided second differences and pressure sensors along each grid line; at the wall and the
-  //    far field the j-line's stay zero (set at construction).
-  if (with_dissipation) {
-    const double* p = p_.data();
-    auto along = [&](Components& lap, std::vector<double>& nu, Index n, Index a, Index b) {  // a, b: n's neighbours
-      for (int q = 0; q < 4; ++q) lap.q[q][n] = U_.q[q][b] - 2.0 * U_.q[q][n] + U_.q[q][a];
-      nu[n] = std::abs(p[b] - 2.0 * p[n] + p[a]) / (p[b] + 2.0 * p[n] + p[a]);
-    };
-    for (int j = 0; j < nj; ++j) {
-      const Index base = static_cast<Index>(j) * ni;
-      along(lap_i_, nu_i_, base, base + ni - 1, base + 1);  // around the O
-#pragma GCC ivdep
-      for (Index n = base + 1; n < base + ni - 1; ++n) along(lap_i_, nu_i_, n, n - 1, n + 1);
-      along(lap_i_, nu_i_, base + ni - 1, base + ni - 2, base);
-    }
-#pragma GCC ivdep
-    for (Index n = ni; n < static_cast<Index>(ni) * (nj - 1); ++n) along(lap_j_, nu_j_, n, n - ni, n + ni);
-  }
+  // 1-2. The node arrays, then (they read the rows beside) the differences outwards.
+  for_rows(parallel_, nj, ni, [&](int, int j0, int j1) { node_arrays(U, with_spectral_radius, with_dissipation, j0, j1); });
+  if (with_dissipation) for_rows(parallel_, nj, ni, [&](int, int j0, int j1) { j_differences(j0, j1); });
 
   // 3. Interior faces, row by row; one instantiation per combination of terms, so the flux-only
-  //    stages skip the spectral radii.
-  if (with_dissipation)
-    evaluate_rows<true, true>(g, out);
-  else if (with_spectral_radius)
-    evaluate_rows<true, false>(g, out);
-  else
-    evaluate_rows<false, false>(g, out);
+  //    stages skip the spectral radii. 4. The boundaries of the chunk's wall and far-field rows.
+  for_rows(parallel_, nj, ni, [&](int chunk, int j0, int j1) {
+    ChunkFaces& faces = chunk_faces_[static_cast<std::size_t>(chunk)];
+    if (with_dissipation)
+      evaluate_rows<true, true>(g, out, j0, j1, faces);
+    else if (with_spectral_radius)
+      evaluate_rows<true, false>(g, out, j0, j1, faces);
+    else
+      evaluate_rows<false, false>(g, out, j0, j1, faces);
+    boundaries(U, g, with_spectral_radius, j0, j1, out);
+  });
+}
 
-  // 4. Boundaries.
+FLUTTERLAB_VECTOR_CLONES void EulerResidual::boundaries(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_spectral_radius,
+                               int j0, int j1, Residual& out) const {
+  const mesh::OMesh& m = *mesh_;
+  const int ni = m.ni(), nj = m.nj();
   const FarfieldOutside free{freestream_.u(), freestream_.v(), 1.0, freestream_.p()};  // rho_inf = a_inf = 1
   auto farfield_flux = [&](Index node, const Vec2& n, double w, const FarfieldOutside& e) {
     const double len = n.norm();
@@ -252,19 +293,22 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate(const std::vector<Conserve
     if (with_spectral_radius)
       out.spectral_radius[node] += std::abs(ub * n.x() + vb * n.y() - w) + sound_speed(Ub[0], pb) * len;
   };
-  for (int i = 0; i < ni; ++i) {
-    const Index n = m.node(i, 0);
-    const Vec2& nw = g.wall_normal[i];
-    if (options_.inner == InnerBoundary::wall) {
-      out.flux[n][1] += p_[n] * nw.x();
-      out.flux[n][2] += p_[n] * nw.y();
-      out.flux[n][3] += p_[n] * g.wall_sweep[i];
-      if (with_spectral_radius) out.spectral_radius[n] += c_[n] * nw.norm();
-    } else {
-      farfield_flux(n, nw, g.wall_sweep[i], free);
+  if (j0 == 0)
+    for (int i = 0; i < ni; ++i) {
+      const Index n = m.node(i, 0);
+      const Vec2& nw = g.wall_normal[i];
+      if (options_.inner == InnerBoundary::wall) {
+        out.flux[n][1] += p_[n] * nw.x();
+        out.flux[n][2] += p_[n] * nw.y();
+        out.flux[n][3] += p_[n] * g.wall_sweep[i];
+        if (with_spectral_radius) out.spectral_radius[n] += c_[n] * nw.norm();
+      } else {
+        farfield_flux(n, nw, g.wall_sweep[i], free);
+      }
     }
-    farfield_flux(m.node(i, nj - 1), g.far_normal[i], g.far_sweep[i], outside_.empty() ? free : outside_[i]);
-  }
+  if (j1 == nj)
+    for (int i = 0; i < ni; ++i)
+      farfield_flux(m.node(i, nj - 1), g.far_normal[i], g.far_sweep[i], outside_.empty() ? free : outside_[i]);
 }
 
 }  // namespace flutterlab::flow

@@ -22,6 +22,7 @@
 #include <array>
 #include <vector>
 
+#include "engine/core/parallel_rows.hpp"
 #include "engine/flow/ideal_gas.hpp"
 #include "engine/mesh/dual_metrics.hpp"
 #include "engine/mesh/o_mesh.hpp"
@@ -68,11 +69,18 @@ class EulerResidual {
   void evaluate(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_dissipation,
                 Residual& out, bool with_spectral_radius = true) const;
 
+  /// The executor its loops split over grid rows on (nullptr: serial; not owned). Any gives the
+  /// same bits: each row's faces and nodes are computed as the serial loop does, a chunk
+  /// recomputing the j-faces from the row below it into its own row buffers.
+  void set_parallel(ParallelRows* parallel);
+  ParallelRows* parallel() const { return parallel_; }
+
   /// The state outside the far-field boundary, per far-field node (i); empty = the freestream.
   void set_farfield_states(std::vector<Conserved> states);
   const std::vector<Conserved>& farfield_states() const { return farfield_states_; }
   const Freestream& freestream() const { return freestream_; }
   const ResidualOptions& options() const { return options_; }
+  const mesh::OMesh& mesh() const { return *mesh_; }
 
   /// Four components per node (or per face of one grid row), one array each: the layout the
   /// face loops vectorise on.
@@ -94,8 +102,18 @@ class EulerResidual {
   };
 
  private:
+  // The faces of one chunk of rows: i-faces of the current row; j-faces towards the next row and
+  // from the previous one.
+  struct ChunkFaces {
+    RowFaces i, j_next, j_prev;
+  };
   template <bool Lambda, bool Dissipation>
-  void evaluate_rows(const mesh::FaceGeometry& g, Residual& out) const;
+  void evaluate_rows(const mesh::FaceGeometry& g, Residual& out, int j0, int j1, ChunkFaces& faces) const;
+  void node_arrays(const std::vector<Conserved>& U, bool with_spectral_radius, bool with_dissipation, int j0,
+                   int j1) const;
+  void j_differences(int j0, int j1) const;
+  void boundaries(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_spectral_radius, int j0,
+                  int j1, Residual& out) const;
 
   const mesh::OMesh* mesh_;
   const mesh::EdgeTopology* topo_;
@@ -103,10 +121,12 @@ class EulerResidual {
   Freestream freestream_;
   std::vector<Conserved> farfield_states_;
   std::vector<FarfieldOutside> outside_;  // farfield_states_ as the Riemann boundary uses them
-  // Scratch (per evaluation): node arrays, and the faces of the current row (i-faces; j-faces
-  // towards the next row and from the previous one; a zero row stands for the missing j-faces)
+  ParallelRows* parallel_ = nullptr;
+  // Scratch (per evaluation): node arrays, and per chunk of rows the faces of its current row (a
+  // zero row stands for the missing j-faces)
   mutable Components U_, fx_, fy_, lap_i_, lap_j_;
   mutable std::vector<double> p_, u_, v_, c_, nu_i_, nu_j_;
-  mutable RowFaces faces_i_, faces_j_next_, faces_j_prev_, no_faces_;
+  mutable std::vector<ChunkFaces> chunk_faces_;
+  RowFaces no_faces_;
 };
 }  // namespace flutterlab::flow

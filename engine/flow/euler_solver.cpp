@@ -31,8 +31,17 @@ EulerSolver::EulerSolver(const geometry::Airfoil& airfoil, const mesh::OMeshOpti
                          ? options_.smoothing_epsilon
                          : ResidualSmoothing::epsilon_for(options_.cfl, coarse_.empty() ? 7.0 : multigrid_smoothing_cfl);
   smoothing_ = ResidualSmoothing(mesh_.ni(), mesh_.nj(), eps);
+  residual_.set_parallel(options_.parallel);
+  coarse_.set_parallel(options_.parallel);
   set_pose(SectionPose{});
   set_uniform_flow();
+}
+
+template <class F>
+void EulerSolver::for_nodes(F&& f) const {
+  const std::size_t ni = static_cast<std::size_t>(mesh_.ni());
+  for_rows(options_.parallel, mesh_.nj(), mesh_.ni(),
+           [&](int, int j0, int j1) { f(static_cast<std::size_t>(j0) * ni, static_cast<std::size_t>(j1) * ni); });
 }
 
 void EulerSolver::copy_flow_from(const EulerSolver& other) {
@@ -208,8 +217,10 @@ void EulerSolver::step_explicit(double dt, const StageCallback& on_stage) {
   const std::vector<Vec2> x_n = x_;
   const std::vector<double> V_n = V_;
   std::vector<Conserved> VU_n(nn);
-  for (std::size_t n = 0; n < nn; ++n)
-    for (int q = 0; q < 4; ++q) VU_n[n][q] = V_n[n] * U_[n][q];
+  for_nodes([&](std::size_t n0, std::size_t n1) {
+    for (std::size_t n = n0; n < n1; ++n)
+      for (int q = 0; q < 4; ++q) VU_n[n][q] = V_n[n] * U_[n][q];
+  });
   SectionLoads stage_loads = loads_of(U_, x_, pose_);
   for (int k = 0; k < RungeKutta5::n_stages; ++k) {
     const double a = RungeKutta5::alpha[k];
@@ -219,9 +230,11 @@ void EulerSolver::step_explicit(double dt, const StageCallback& on_stage) {
     const mesh::FaceGeometry& g = faces.faces;
     const std::vector<double>& V_k = faces.areas;
     residual_.evaluate(U_, g, RungeKutta5::evaluate_dissipation[k], res_, k == 0);
-    for (std::size_t n = 0; n < nn; ++n)
-      for (int q = 0; q < 4; ++q)
-        U_[n][q] = (VU_n[n][q] - a * dt * (res_.flux[n][q] - res_.dissipation[n][q])) / V_k[n];
+    for_nodes([&](std::size_t n0, std::size_t n1) {
+      for (std::size_t n = n0; n < n1; ++n)
+        for (int q = 0; q < 4; ++q)
+          U_[n][q] = (VU_n[n][q] - a * dt * (res_.flux[n][q] - res_.dissipation[n][q])) / V_k[n];
+    });
     x_ = std::move(x_k);
     V_ = V_k;
     pose_ = pose;
@@ -278,9 +291,11 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
   const std::vector<Conserved>& U_n = level.U_n;
   // The known part of the physical-time term.
   std::vector<Conserved> S(nn);
-  for (std::size_t n = 0; n < nn; ++n)
-    for (int q = 0; q < 4; ++q)
-      S[n][q] = (c_n * V_n[n] * U_n[n][q] + (bdf2 ? c_prev * V_prev_[n] * U_prev_[n][q] : 0.0)) / dt;
+  for_nodes([&](std::size_t n0, std::size_t n1) {
+    for (std::size_t n = n0; n < n1; ++n)
+      for (int q = 0; q < 4; ++q)
+        S[n][q] = (c_n * V_n[n] * U_n[n][q] + (bdf2 ? c_prev * V_prev_[n] * U_prev_[n][q] : 0.0)) / dt;
+  });
   mesh::FaceGeometry sweep_prev;
   if (bdf2) sweep_prev = mesh::compute_face_motion(mesh_, topo_, x_prev_, x_n, dt);
   if (!coarse_.empty()) coarse_.begin_step(bdf2 ? &x_prev_ : nullptr, x_n, dt, c_new, c_prev);

@@ -74,6 +74,10 @@ struct SolverOptions {
   MultigridOptions multigrid;
   // Implicit residual smoothing's eps (residual_smoothing.hpp); below 0: epsilon_for(cfl).
   double smoothing_epsilon = -1.0;
+  // The executor the residual, the smoothing and the updates split over grid rows on (the
+  // caller's, e.g. the server's thread pool; not owned, must outlive the solver); nullptr: serial.
+  // Any executor gives the same bits (engine/core/parallel_rows.hpp).
+  ParallelRows* parallel = nullptr;
 };
 
 struct SteadyControls {
@@ -195,6 +199,9 @@ class EulerSolver {
   void check_state(const std::string& when) const;
 
  private:
+  /// f(n0, n1) over the fine mesh's nodes, split by grid rows on options().parallel.
+  template <class F>
+  void for_nodes(F&& f) const;
   struct DualTimeLevel {
     std::vector<Vec2> x_n, x_new;
     std::vector<double> V_n, V_new;

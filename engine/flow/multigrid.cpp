@@ -63,6 +63,25 @@ CoarseLevels::CoarseLevels(const mesh::OMesh& fine, const MultigridOptions& opti
         c->from_finer[finer->node(i, j)] = t;
       }
     }
+    c->finer_ni = nif;
+    c->finer_nj = njf;
+    {
+      std::vector<int> count(static_cast<std::size_t>(c->mesh.n_nodes()) + 1, 0);
+      for (const Transfer& t : c->from_finer)
+        for (int m = 0; m < t.count; ++m) ++count[static_cast<std::size_t>(t.coarse[m]) + 1];
+      for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
+      c->restrict_begin = count;
+      c->restrict_finer.resize(static_cast<std::size_t>(count.back()));
+      c->restrict_weight.resize(static_cast<std::size_t>(count.back()));
+      for (std::size_t f = 0; f < c->from_finer.size(); ++f) {
+        const Transfer& t = c->from_finer[f];
+        for (int m = 0; m < t.count; ++m) {
+          const int slot = count[static_cast<std::size_t>(t.coarse[m])]++;
+          c->restrict_finer[static_cast<std::size_t>(slot)] = static_cast<int>(f);
+          c->restrict_weight[static_cast<std::size_t>(slot)] = t.weight[m];
+        }
+      }
+    }
     ResidualOptions ro;
     ro.k2 = 0.0;
     ro.k4 = 0.0;
@@ -112,6 +131,11 @@ void CoarseLevels::move_to(const std::vector<Vec2>& x_new) {
   }
 }
 
+void CoarseLevels::set_parallel(ParallelRows* parallel) {
+  parallel_ = parallel;
+  for (auto& c : levels_) c->residual->set_parallel(parallel);
+}
+
 void CoarseLevels::set_farfield_states(const std::vector<Conserved>& fine_states) {
   int stride = 1;
   for (auto& c : levels_) {
@@ -142,24 +166,46 @@ void CoarseLevels::correct(const std::vector<Conserved>& L_fine, std::vector<Con
   if (!levels_.empty()) cycle(0, L_fine, U_fine, time);
 }
 
+namespace {
+// f(n0, n1) over the nodes of a level of nj rows of ni nodes, split by rows on `parallel`.
+template <class F>
+void for_nodes(ParallelRows* parallel, int ni, int nj, F&& f) {
+  const std::size_t row = static_cast<std::size_t>(ni);
+  for_rows(parallel, nj, ni, [&](int, int j0, int j1) { f(static_cast<std::size_t>(j0) * row, static_cast<std::size_t>(j1) * row); });
+}
+}  // namespace
+
+// Each loop below is node by node (the restriction gathers, in the finer nodes' order, what the
+// serial code scattered), so it splits over rows with the serial bits.
 void CoarseLevels::cycle(std::size_t l, const std::vector<Conserved>& L_finer, std::vector<Conserved>& U_finer,
                          const PhysicalTimeTerm& time) {
   Level& c = *levels_[l];
   const std::size_t nc = c.node_of_finer.size();
+  const int nic = c.mesh.ni(), njc = c.mesh.nj();
   c.U.resize(nc);
-  for (std::size_t k = 0; k < nc; ++k) c.U[k] = U_finer[c.node_of_finer[k]];
-  c.U_start = c.U;
-  // Forcing: the restricted finer left-hand side minus this level's at the injected solution.
-  c.P.assign(nc, Conserved{0, 0, 0, 0});
-  for (std::size_t f = 0; f < L_finer.size(); ++f) {
-    const Transfer& t = c.from_finer[f];
-    for (int m = 0; m < t.count; ++m)
-      for (int q = 0; q < 4; ++q) c.P[t.coarse[m]][q] += t.weight[m] * L_finer[f][q];
-  }
+  c.U_start.resize(nc);
+  c.P.resize(nc);
+  // Injection, and the forcing: the restricted finer left-hand side ...
+  for_nodes(parallel_, nic, njc, [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k) {
+      c.U[k] = U_finer[c.node_of_finer[k]];
+      c.U_start[k] = c.U[k];
+      Conserved& P = c.P[k];
+      P = Conserved{0, 0, 0, 0};
+      for (int e = c.restrict_begin[k]; e < c.restrict_begin[k + 1]; ++e) {
+        const double w = c.restrict_weight[static_cast<std::size_t>(e)];
+        const Conserved& Lf = L_finer[static_cast<std::size_t>(c.restrict_finer[static_cast<std::size_t>(e)])];
+        for (int q = 0; q < 4; ++q) P[q] += w * Lf[q];
+      }
+    }
+  });
+  // ... minus this level's at the injected solution.
   PseudoTimeProblem p = problem(c, time);
   pseudo_time_residual(c.U, p, c.scratch.res, c.L);
-  for (std::size_t k = 0; k < nc; ++k)
-    for (int q = 0; q < 4; ++q) c.P[k][q] -= c.L[k][q];
+  for_nodes(parallel_, nic, njc, [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k)
+      for (int q = 0; q < 4; ++q) c.P[k][q] -= c.L[k][q];
+  });
   p.source = &c.P;
   const int visits = options_.cycle == MultigridCycle::w ? 2 : 1;
   for (int v = 0; v < visits; ++v) {
@@ -170,15 +216,21 @@ void CoarseLevels::cycle(std::size_t l, const std::vector<Conserved>& L_finer, s
     }
   }
   // The correction, interpolated to the finer level, smoothed there and added.
-  c.correction.assign(U_finer.size(), Conserved{0, 0, 0, 0});
-  for (std::size_t f = 0; f < U_finer.size(); ++f) {
-    const Transfer& t = c.from_finer[f];
-    for (int m = 0; m < t.count; ++m)
-      for (int q = 0; q < 4; ++q) c.correction[f][q] += t.weight[m] * (c.U[t.coarse[m]][q] - c.U_start[t.coarse[m]][q]);
-  }
-  correction_smoothers_[l].apply(c.correction);
-  for (std::size_t f = 0; f < U_finer.size(); ++f)
-    for (int q = 0; q < 4; ++q) U_finer[f][q] += c.correction[f][q];
+  c.correction.resize(U_finer.size());
+  for_nodes(parallel_, c.finer_ni, c.finer_nj, [&](std::size_t f0, std::size_t f1) {
+    for (std::size_t f = f0; f < f1; ++f) {
+      const Transfer& t = c.from_finer[f];
+      Conserved& d = c.correction[f];
+      d = Conserved{0, 0, 0, 0};
+      for (int m = 0; m < t.count; ++m)
+        for (int q = 0; q < 4; ++q) d[q] += t.weight[m] * (c.U[t.coarse[m]][q] - c.U_start[t.coarse[m]][q]);
+    }
+  });
+  correction_smoothers_[l].apply(c.correction, parallel_);
+  for_nodes(parallel_, c.finer_ni, c.finer_nj, [&](std::size_t f0, std::size_t f1) {
+    for (std::size_t f = f0; f < f1; ++f)
+      for (int q = 0; q < 4; ++q) U_finer[f][q] += c.correction[f][q];
+  });
 }
 
 }  // namespace flutterlab::flow

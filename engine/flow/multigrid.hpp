@@ -54,6 +54,9 @@ class CoarseLevels {
   void begin_step(const std::vector<Vec2>* x_prev, const std::vector<Vec2>& x_n, double dt, double c_new,
                   double c_prev);
   void move_to(const std::vector<Vec2>& x_new);
+  /// The executor the levels' loops split over grid rows on (nullptr: serial; not owned).
+  void set_parallel(ParallelRows* parallel);
+
   /// The far field's outside states on every level from the fine level's (empty: freestream).
   void set_farfield_states(const std::vector<Conserved>& fine_states);
 
@@ -75,6 +78,11 @@ class CoarseLevels {
     std::vector<int> node_of_finer;    // per node: the coincident node of the next finer level
     std::vector<int> finest_node;      // per node: the coincident node of the fine mesh
     std::vector<Transfer> from_finer;  // per node of the next finer level: its interpolation weights
+    // The restriction as a gather: per node, the finer nodes and weights that add to it, in the
+    // order of the finer nodes (the order the sums are taken in), CSR.
+    std::vector<int> restrict_begin, restrict_finer;
+    std::vector<double> restrict_weight;
+    int finer_ni = 0, finer_nj = 0;
     std::vector<Vec2> x, x_n;          // positions (dual time: at the new level), at the old level
     std::vector<double> V;
     mesh::FaceGeometry g, sweep_prev;  // faces; the sweeps of the step before (BDF2)
@@ -87,6 +95,7 @@ class CoarseLevels {
   PseudoTimeProblem problem(Level& c, const PhysicalTimeTerm& time) const;
 
   MultigridOptions options_;
+  ParallelRows* parallel_ = nullptr;
   std::vector<std::unique_ptr<Level>> levels_;
   // Per level l: the smoothing of its corrections on the next finer mesh (0: the fine mesh).
   std::vector<ResidualSmoothing> correction_smoothers_;

@@ -1,5 +1,6 @@
 #include "engine/flow/pseudo_time.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/core/vector_clones.hpp"
@@ -13,101 +14,182 @@ bool dissipation_at(const PseudoTimeProblem& p, int k) {
   return p.hybrid ? HybridRungeKutta5::evaluate_dissipation[k] : RungeKutta5::evaluate_dissipation[k];
 }
 
-// The dissipation of stage k: the last evaluated (the paper's scheme), or the hybrid scheme's blend.
-const std::vector<Conserved>& stage_dissipation(const PseudoTimeProblem& p, int k, PseudoTimeScratch& s) {
+// f(n0, n1) over the level's nodes, split by grid rows on the residual's executor.
+template <class F>
+void for_nodes(const PseudoTimeProblem& p, F&& f) {
+  const mesh::OMesh& m = p.residual->mesh();
+  const std::size_t ni = static_cast<std::size_t>(m.ni());
+  for_rows(p.residual->parallel(), m.nj(), m.ni(),
+           [&](int, int j0, int j1) { f(static_cast<std::size_t>(j0) * ni, static_cast<std::size_t>(j1) * ni); });
+}
+
+// The dissipation of stage k over nodes [n0, n1): the last evaluated (the paper's scheme), or the
+// hybrid scheme's blend into s.D (sized by the caller).
+FLUTTERLAB_VECTOR_CLONES const std::vector<Conserved>& stage_dissipation(const PseudoTimeProblem& p, int k,
+                                                                         PseudoTimeScratch& s, std::size_t n0,
+                                                                         std::size_t n1) {
   if (!p.hybrid) return s.res.dissipation;
   const double b = HybridRungeKutta5::beta[k];
   if (k == 0) {
-    s.D = s.res.dissipation;
+    for (std::size_t n = n0; n < n1; ++n) s.D[n] = s.res.dissipation[n];
   } else if (HybridRungeKutta5::evaluate_dissipation[k]) {
-    for (std::size_t n = 0; n < s.D.size(); ++n)
+    for (std::size_t n = n0; n < n1; ++n)
       for (int q = 0; q < 4; ++q) s.D[n][q] = b * s.res.dissipation[n][q] + (1.0 - b) * s.D[n][q];
   }
   return s.D;
 }
 
+// (R_i[0] / V_i)^2 of nodes [n0, n1), and their sum in node order (the RMS of rms_density).
+void squares(const std::vector<Conserved>& R, const std::vector<double>& V, std::vector<double>& square, std::size_t n0,
+             std::size_t n1) {
+  for (std::size_t n = n0; n < n1; ++n) square[n] = (R[n][0] / V[n]) * (R[n][0] / V[n]);
+}
+double rms_of_squares(const std::vector<double>& square) {
+  double s = 0.0;
+  for (double x : square) s += x;
+  return std::sqrt(s / static_cast<double>(square.size()));
+}
+
 // A dual-time stage's residual, R = flux - dissipation + physical-time term, per node and component.
 FLUTTERLAB_VECTOR_CLONES void stage_residual(const std::vector<Conserved>& flux, const std::vector<Conserved>& dissipation,
-                                             const std::vector<Conserved>& time_term, std::vector<Conserved>& R) {
-  const std::size_t n = 4 * flux.size();
+                                             const std::vector<Conserved>& time_term, std::vector<Conserved>& R,
+                                             std::size_t n0, std::size_t n1) {
+  const std::size_t n = 4 * n1;
   const double* f = flux.front().data();
   const double* d = dissipation.front().data();
   const double* t = time_term.front().data();
   double* r = R.front().data();
 #pragma GCC ivdep
-  for (std::size_t k = 0; k < n; ++k) r[k] = f[k] - d[k] + t[k];
+  for (std::size_t k = 4 * n0; k < n; ++k) r[k] = f[k] - d[k] + t[k];
 }
 
 // A stage's point-implicit step: U = U(0) - factor R, the factor per node.
 FLUTTERLAB_VECTOR_CLONES void stage_update(const std::vector<Conserved>& U0, const double* factor,
-                                           const std::vector<Conserved>& R, std::vector<Conserved>& U) {
-  const std::size_t nn = U0.size();
+                                           const std::vector<Conserved>& R, std::vector<Conserved>& U, std::size_t n0,
+                                           std::size_t n1) {
 #pragma GCC ivdep
-  for (std::size_t n = 0; n < nn; ++n)
+  for (std::size_t n = n0; n < n1; ++n)
     for (int q = 0; q < 4; ++q) U[n][q] = U0[n][q] - factor[n] * R[n][q];
 }
 
-// Steady form: the smoothed local update dtau / V (R + s).
-FLUTTERLAB_VECTOR_CLONES double steady_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s) {
-  const std::size_t nn = U.size();
+// Steady form, stage k over nodes [n0, n1): the local update dtau / V (R + s) before smoothing.
+FLUTTERLAB_VECTOR_CLONES void steady_stage(const PseudoTimeProblem& p, PseudoTimeScratch& s, int k, std::size_t n0,
+                                           std::size_t n1) {
   const std::vector<Conserved>* forcing = p.source;
-  s.U0 = U;
+  if (k == 0)
+    for (std::size_t n = n0; n < n1; ++n) s.dt_local[n] = p.cfl / s.res.spectral_radius[n];  // dtau / V
+  const std::vector<Conserved>& D = stage_dissipation(p, k, s, n0, n1);
+  for (std::size_t n = n0; n < n1; ++n)
+    for (int q = 0; q < 4; ++q) s.R[n][q] = s.res.flux[n][q] - D[n][q] + (forcing ? (*forcing)[n][q] : 0.0);
+  if (k == 0) squares(s.R, *p.V, s.square, n0, n1);
+  for (std::size_t n = n0; n < n1; ++n)
+    for (int q = 0; q < 4; ++q) s.R[n][q] *= s.dt_local[n];
+}
+
+FLUTTERLAB_VECTOR_CLONES void steady_update(std::vector<Conserved>& U, const PseudoTimeScratch& s, double a,
+                                            std::size_t n0, std::size_t n1) {
+  for (std::size_t n = n0; n < n1; ++n)
+    for (int q = 0; q < 4; ++q) U[n][q] = s.U0[n][q] - a * s.R[n][q];
+}
+
+void copy_nodes(const std::vector<Conserved>& from, std::vector<Conserved>& to, std::size_t n0, std::size_t n1) {
+  std::copy(from.begin() + static_cast<std::ptrdiff_t>(n0), from.begin() + static_cast<std::ptrdiff_t>(n1),
+            to.begin() + static_cast<std::ptrdiff_t>(n0));
+}
+
+// Steady form: the smoothed local update dtau / V (R(U(k-1)) + s).
+double steady_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s) {
+  const std::size_t nn = U.size();
+  s.U0.resize(nn);
   s.R.resize(nn);
   s.dt_local.resize(nn);
+  s.square.resize(nn);
+  if (p.hybrid) s.D.resize(nn);
+  for_nodes(p, [&](std::size_t n0, std::size_t n1) { copy_nodes(U, s.U0, n0, n1); });
   double rms = 0.0;
   for (int k = 0; k < RungeKutta5::n_stages; ++k) {
     p.residual->evaluate(U, *p.geometry, dissipation_at(p, k), s.res, k == 0);
-    if (k == 0)
-      for (std::size_t n = 0; n < nn; ++n) s.dt_local[n] = p.cfl / s.res.spectral_radius[n];  // dtau / V
-    const std::vector<Conserved>& D = stage_dissipation(p, k, s);
-    for (std::size_t n = 0; n < nn; ++n)
-      for (int q = 0; q < 4; ++q)
-        s.R[n][q] = s.res.flux[n][q] - D[n][q] + (forcing ? (*forcing)[n][q] : 0.0);
-    if (k == 0) rms = rms_density(s.R, *p.V);
-    for (std::size_t n = 0; n < nn; ++n)
-      for (int q = 0; q < 4; ++q) s.R[n][q] *= s.dt_local[n];
-    if (p.smoothing) p.smoothing->apply(s.R);
+    for_nodes(p, [&](std::size_t n0, std::size_t n1) { steady_stage(p, s, k, n0, n1); });
+    if (k == 0) rms = rms_of_squares(s.square);
+    if (p.smoothing) p.smoothing->apply(s.R, p.residual->parallel());
     const double a = RungeKutta5::alpha[k];
-    for (std::size_t n = 0; n < nn; ++n)
-      for (int q = 0; q < 4; ++q) U[n][q] = s.U0[n][q] - a * s.R[n][q];
+    for_nodes(p, [&](std::size_t n0, std::size_t n1) { steady_update(U, s, a, n0, n1); });
   }
   return rms;
 }
 
-// Dual-time form: the physical-time term at U(0), point-implicit in every stage.
-double dual_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s) {
-  const std::size_t nn = U.size();
+// Dual time over nodes [n0, n1): the physical-time term at U(0) and the known part.
+FLUTTERLAB_VECTOR_CLONES void dual_time_term(const PseudoTimeProblem& p, PseudoTimeScratch& s, std::size_t n0,
+                                             std::size_t n1) {
   const std::vector<double>& V = *p.V;
   const double c_new = p.time.c_new, dt = p.time.dt;
-  s.U0 = U;
-  s.R.resize(nn);
-  s.dt_local.resize(nn);
-  s.T.resize(nn);
-  for (std::size_t n = 0; n < nn; ++n) {
+  for (std::size_t n = n0; n < n1; ++n) {
     const double w = c_new * V[n] / dt;
     if (p.source)
       for (int q = 0; q < 4; ++q) s.T[n][q] = w * s.U0[n][q] + (*p.source)[n][q];
     else
       for (int q = 0; q < 4; ++q) s.T[n][q] = w * s.U0[n][q];
   }
+}
+
+// Dual time, stage k over nodes [n0, n1): at the first stage the point-implicit factors dtau* / V
+// of every stage, then the stage's residual.
+FLUTTERLAB_VECTOR_CLONES void dual_time_stage(const PseudoTimeProblem& p, PseudoTimeScratch& s, int k, std::size_t n0,
+                                              std::size_t n1) {
+  const std::vector<double>& V = *p.V;
+  const std::size_t nn = V.size();
+  const double c_new = p.time.c_new, dt = p.time.dt;
+  if (k == 0) {
+    for (std::size_t n = n0; n < n1; ++n) s.dt_local[n] = p.cfl * V[n] / s.res.spectral_radius[n];
+    for (int kk = 0; kk < RungeKutta5::n_stages; ++kk) {
+      const double a = RungeKutta5::alpha[kk];
+      double* f = s.stage_factor.data() + kk * nn;
+      for (std::size_t n = n0; n < n1; ++n) f[n] = a * s.dt_local[n] / (V[n] * (1.0 + c_new * a * s.dt_local[n] / dt));
+    }
+  }
+  stage_residual(s.res.flux, stage_dissipation(p, k, s, n0, n1), s.T, s.R, n0, n1);
+  if (k == 0) squares(s.R, V, s.square, n0, n1);
+}
+
+// Dual-time form: the physical-time term at U(0), point-implicit in every stage.
+double dual_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s) {
+  const std::size_t nn = U.size();
+  s.U0.resize(nn);
+  s.R.resize(nn);
+  s.dt_local.resize(nn);
+  s.T.resize(nn);
+  s.square.resize(nn);
+  s.stage_factor.resize(RungeKutta5::n_stages * nn);
+  if (p.hybrid) s.D.resize(nn);
+  for_nodes(p, [&](std::size_t n0, std::size_t n1) {
+    copy_nodes(U, s.U0, n0, n1);
+    dual_time_term(p, s, n0, n1);
+  });
   double rms = 0.0;
   for (int k = 0; k < RungeKutta5::n_stages; ++k) {
     p.residual->evaluate(U, *p.geometry, dissipation_at(p, k), s.res, k == 0);
-    if (k == 0) {  // per stage and node: dtau* / V, the point-implicit step of the stage
-      s.stage_factor.resize(RungeKutta5::n_stages * nn);
-      for (std::size_t n = 0; n < nn; ++n) s.dt_local[n] = p.cfl * V[n] / s.res.spectral_radius[n];
-      for (int kk = 0; kk < RungeKutta5::n_stages; ++kk) {
-        const double a = RungeKutta5::alpha[kk];
-        double* f = s.stage_factor.data() + kk * nn;
-        for (std::size_t n = 0; n < nn; ++n) f[n] = a * s.dt_local[n] / (V[n] * (1.0 + c_new * a * s.dt_local[n] / dt));
-      }
-    }
-    stage_residual(s.res.flux, stage_dissipation(p, k, s), s.T, s.R);
-    if (k == 0) rms = rms_density(s.R, V);
-    if (p.smoothing) p.smoothing->apply(s.R);
-    stage_update(s.U0, s.stage_factor.data() + k * nn, s.R, U);
+    for_nodes(p, [&](std::size_t n0, std::size_t n1) { dual_time_stage(p, s, k, n0, n1); });
+    if (k == 0) rms = rms_of_squares(s.square);
+    if (p.smoothing) p.smoothing->apply(s.R, p.residual->parallel());
+    const double* factor = s.stage_factor.data() + k * nn;
+    for_nodes(p, [&](std::size_t n0, std::size_t n1) { stage_update(s.U0, factor, s.R, U, n0, n1); });
   }
   return rms;
+}
+
+FLUTTERLAB_VECTOR_CLONES void left_hand_side(const std::vector<Conserved>& U, const PseudoTimeProblem& p,
+                                             const Residual& res, std::vector<Conserved>& R, std::size_t n0,
+                                             std::size_t n1) {
+  const std::vector<double>& V = *p.V;
+  for (std::size_t n = n0; n < n1; ++n) {
+    const double w = p.time.active() ? p.time.c_new * V[n] / p.time.dt : 0.0;
+    for (int q = 0; q < 4; ++q) {
+      double r = res.flux[n][q] - res.dissipation[n][q];
+      if (p.time.active()) r += w * U[n][q];
+      if (p.source) r += (*p.source)[n][q];
+      R[n][q] = r;
+    }
+  }
 }
 
 }  // namespace
@@ -125,18 +207,8 @@ double pseudo_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, P
 void pseudo_time_residual(const std::vector<Conserved>& U, const PseudoTimeProblem& p, Residual& res,
                           std::vector<Conserved>& R) {
   p.residual->evaluate(U, *p.geometry, true, res);
-  const std::size_t nn = U.size();
-  R.resize(nn);
-  const std::vector<double>& V = *p.V;
-  for (std::size_t n = 0; n < nn; ++n) {
-    const double w = p.time.active() ? p.time.c_new * V[n] / p.time.dt : 0.0;
-    for (int q = 0; q < 4; ++q) {
-      double r = res.flux[n][q] - res.dissipation[n][q];
-      if (p.time.active()) r += w * U[n][q];
-      if (p.source) r += (*p.source)[n][q];
-      R[n][q] = r;
-    }
-  }
+  R.resize(U.size());
+  for_nodes(p, [&](std::size_t n0, std::size_t n1) { left_hand_side(U, p, res, R, n0, n1); });
 }
 
 }  // namespace flutterlab::flow

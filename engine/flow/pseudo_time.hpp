@@ -15,6 +15,8 @@
 //  - dual time: U(k) = U(0) - alpha_k dtau* / V S[R(U(k-1)) + c_new V U(0) / dt + s],
 //    dtau* = dtau / (1 + c_new alpha_k dtau / dt): the physical-time term point-implicit, so the
 //    stage stays stable when dtau exceeds dt.
+// Every loop splits over grid rows on the residual's executor (EulerResidual::parallel), node by
+// node as the serial loop computes them; the RMS is summed after the loop in node order.
 #include <vector>
 
 #include "engine/flow/euler_residual.hpp"
@@ -48,6 +50,7 @@ struct PseudoTimeScratch {
   Residual res;
   std::vector<Conserved> U0, R, T, D;  // D: the hybrid scheme's blended dissipation
   std::vector<double> dt_local, stage_factor;
+  std::vector<double> square;  // per node: (R_i[0] / V_i)^2, summed in node order for the RMS
 };
 
 /// The RMS over nodes of R_i[0] / V_i (the density residual per unit area).

@@ -52,14 +52,20 @@ ResidualSmoothing::ResidualSmoothing(int ni, int nj, double epsilon) : ni_(ni), 
   factorise(dj, e, cj_, pj_);
 }
 
-void ResidualSmoothing::apply(std::vector<Conserved>& R) const {
+void ResidualSmoothing::apply(std::vector<Conserved>& R, ParallelRows* parallel) const {
   if (eps_ <= 0.0) return;
+  Conserved* r = R.data();
+  for_rows(parallel, nj_, ni_, [&](int, int j0, int j1) { around(r, j0, j1); });
+  for_rows(parallel, ni_, nj_, [&](int, int i0, int i1) { outwards(r, i0, i1); });
+}
+
+// Around, each ring j: the cyclic system by Thomas plus the Sherman-Morrison correction, all four
+// components at once.
+void ResidualSmoothing::around(Conserved* R, int j0, int j1) const {
   const double e = eps_;
   const double gamma = -(1.0 + 2.0 * e);
-  // Around, each ring j: the cyclic system by Thomas plus the Sherman-Morrison correction, all four
-  // components at once.
-  for (int j = 0; j < nj_; ++j) {
-    Conserved* y = R.data() + static_cast<std::size_t>(j) * ni_;
+  for (int j = j0; j < j1; ++j) {
+    Conserved* y = R + static_cast<std::size_t>(j) * ni_;
     for (int q = 0; q < 4; ++q) y[0][q] *= pi_[0];
     for (int k = 1; k < ni_; ++k)
       for (int q = 0; q < 4; ++q) y[k][q] = (y[k][q] + e * y[k - 1][q]) * pi_[k];
@@ -70,22 +76,26 @@ void ResidualSmoothing::apply(std::vector<Conserved>& R) const {
       for (int k = 0; k < ni_; ++k) y[k][q] -= f * zi_[k];
     }
   }
-  // Outwards: every ray at once, ring by ring (rows are contiguous).
-  auto row = [&](int j) { return R.data() + static_cast<std::size_t>(j) * ni_; };
-  for (int i = 0; i < ni_; ++i)
+}
+
+// Outwards: the rays i0 .. i1 - 1 at once, ring by ring (rows are contiguous).
+void ResidualSmoothing::outwards(Conserved* R, int i0, int i1) const {
+  const double e = eps_;
+  auto row = [&](int j) { return R + static_cast<std::size_t>(j) * ni_; };
+  for (int i = i0; i < i1; ++i)
     for (int q = 0; q < 4; ++q) row(0)[i][q] *= pj_[0];
   for (int j = 1; j < nj_; ++j) {
     Conserved* y = row(j);
     const Conserved* below = row(j - 1);
     const double p = pj_[j];
-    for (int i = 0; i < ni_; ++i)
+    for (int i = i0; i < i1; ++i)
       for (int q = 0; q < 4; ++q) y[i][q] = (y[i][q] + e * below[i][q]) * p;
   }
   for (int j = nj_ - 2; j >= 0; --j) {
     Conserved* y = row(j);
     const Conserved* above = row(j + 1);
     const double c = cj_[j];
-    for (int i = 0; i < ni_; ++i)
+    for (int i = i0; i < i1; ++i)
       for (int q = 0; q < 4; ++q) y[i][q] -= c * above[i][q];
   }
 }

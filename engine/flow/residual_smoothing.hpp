@@ -7,6 +7,7 @@
 // is stable to about 7 (measured), so smoothing starts above that.
 #include <vector>
 
+#include "engine/core/parallel_rows.hpp"
 #include "engine/flow/ideal_gas.hpp"
 
 namespace flutterlab::flow {
@@ -17,10 +18,14 @@ class ResidualSmoothing {
   ResidualSmoothing(int ni, int nj, double epsilon);
   /// For a Courant number cfl with a scheme whose explicit limit is cfl_explicit.
   static double epsilon_for(double cfl, double cfl_explicit = 7.0);
-  void apply(std::vector<Conserved>& R) const;
+  /// Smooths R in place; the rings (around) and then the rays (outwards) split over `parallel`
+  /// (nullptr: serial), each line solved as the serial loop solves it.
+  void apply(std::vector<Conserved>& R, ParallelRows* parallel = nullptr) const;
   double epsilon() const { return eps_; }
 
  private:
+  void around(Conserved* R, int j0, int j1) const;
+  void outwards(Conserved* R, int i0, int i1) const;
   int ni_ = 0, nj_ = 0;
   double eps_ = 0.0;
   // Factorised constant-coefficient systems: around (cyclic, by Sherman-Morrison) and outwards.

@@ -51,6 +51,7 @@ struct NumericsSpec {
   double subiteration_drop_orders = 2.0;       // dual time: iterate until the residual fell this much (0: always `subiterations`)
   int multigrid_levels = 4;                    // grid levels of the steady and pseudo-time iterations (1: single grid)
   flow::MultigridCycle multigrid_cycle = flow::MultigridCycle::w;
+  int threads = 0;  // threads of one run (0: what the runner gives, 1: serial); never changes the result
 };
 
 /// The typical section (paper Eqs. 1-13); lengths in semichords b from midchord.

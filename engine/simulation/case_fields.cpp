@@ -225,6 +225,12 @@ std::vector<FieldSpec> make_case_fields() {
   f.push_back(choice("numerics.multigrid_cycle", &Case::numerics, &NumericsSpec::multigrid_cycle,
                      multigrid_cycle_words(),
                      "Multigrid cycle: v (each coarse level visited once per cycle) or w (twice)."));
+  f.push_back(number("numerics.threads", &Case::numerics, &NumericsSpec::threads, "threads", between(0, 32),
+                     "Threads of one Euler run: the residual, smoothing and updates split over grid rows. "
+                     "0: automatic, the cores the runner leaves the run (flutterlab run: the machine's; "
+                     "a server with W workers: cores / W, at least 1); 1: serial. At most the machine's "
+                     "cores are used. The result is the same to the bit for any count, so it is not part "
+                     "of the result cache key."));
 
   // --- structure and speed ---
   f.push_back(number("structure.a_h", &Case::structure, &StructureSpec::a_h, "b", between(-3, 3),

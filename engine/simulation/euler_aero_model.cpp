@@ -21,7 +21,7 @@ class EulerAeroModel final : public AerodynamicModel {
   EulerAeroModel(const Case& c, FlapMode flap, const RunControl& control, SteadyStartCache* start)
       : section_(section_parameters(c), c.speed.ubar, flap),
         solver_(geometry::Airfoil::from_name(c.airfoil.name), euler_mesh_options(c),
-                euler_solver_options(c, 0.5 * (1.0 + c.structure.a_h))),
+                euler_solver_options(c, 0.5 * (1.0 + c.structure.a_h), control)),
         control_(control),
         dual_(c.numerics.scheme == TimeScheme::dual_time),
         steps_per_tbar_(c.numerics.steps_per_tbar),

@@ -22,7 +22,7 @@ flow::SteadyControls euler_steady_controls(const Case& c, double max_drop_orders
   return s;
 }
 
-flow::SolverOptions euler_solver_options(const Case& c, double pitch_axis_x) {
+flow::SolverOptions euler_solver_options(const Case& c, double pitch_axis_x, const RunControl& control) {
   flow::SolverOptions o;
   o.freestream = {c.flow.mach, c.flow.alpha_deg * deg_to_rad};
   o.k2 = c.numerics.k2;
@@ -33,6 +33,7 @@ flow::SolverOptions euler_solver_options(const Case& c, double pitch_axis_x) {
   o.multigrid.cycle = c.numerics.multigrid_cycle;
   o.pitch_axis_x = pitch_axis_x;
   o.hinge_x = hinge_x_over_c(c);
+  o.parallel = c.numerics.threads == 1 ? nullptr : control.parallel;
   return o;
 }
 

@@ -3,6 +3,8 @@
 // with aero_model euler): mesh options, solver options, the airfoil.
 #include <limits>
 
+#include "engine/core/progress.hpp"
+
 #include "engine/flow/euler_solver.hpp"
 #include "engine/simulation/case.hpp"
 #include "engine/simulation/run_result.hpp"
@@ -11,8 +13,10 @@ namespace flutterlab::simulation {
 
 /// The case's O-mesh (effective_mesh_options of case_mesh.hpp) clustered at the case's hinge.
 mesh::OMeshOptions euler_mesh_options(const Case& c);
-/// Solver options; pitch_axis_x is the caller's (elastic axis or forced-motion axis).
-flow::SolverOptions euler_solver_options(const Case& c, double pitch_axis_x);
+/// Solver options; pitch_axis_x is the caller's (elastic axis or forced-motion axis). The solver
+/// splits its loops on control.parallel, the cores the runner gives the run, unless
+/// numerics.threads is 1 (serial); the thread count never changes the result.
+flow::SolverOptions euler_solver_options(const Case& c, double pitch_axis_x, const RunControl& control = {});
 /// Steady iteration controls from numerics.max_iterations and numerics.residual_drop_orders, the
 /// drop capped at `max_drop_orders` (the starts of unsteady runs stop at 6 orders).
 flow::SteadyControls euler_steady_controls(const Case& c,

@@ -30,7 +30,7 @@ RunResult run_forced(const Case& c, const RunControl& control) {
 
   // 1. Steady flow at the mean position.
   const geometry::Airfoil airfoil = geometry::Airfoil::from_name(c.airfoil.name);
-  flow::EulerSolver solver(airfoil, euler_mesh_options(c), euler_solver_options(c, m.pitch_axis_x_over_c));
+  flow::EulerSolver solver(airfoil, euler_mesh_options(c), euler_solver_options(c, m.pitch_axis_x_over_c, control));
   solver.set_pose(pose_at(0.0));
   const flow::SteadyResult start = solver.solve_steady(euler_steady_controls(c, 6.0), control);
 

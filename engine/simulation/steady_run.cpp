@@ -12,7 +12,7 @@ namespace flutterlab::simulation {
 RunResult run_steady(const Case& c, const RunControl& control) {
   // 1. Airfoil, mesh, solver, freestream start.
   const geometry::Airfoil airfoil = geometry::Airfoil::from_name(c.airfoil.name);
-  flow::EulerSolver solver(airfoil, euler_mesh_options(c), euler_solver_options(c, 0.25));
+  flow::EulerSolver solver(airfoil, euler_mesh_options(c), euler_solver_options(c, 0.25, control));
 
   // 2. Iterate to the requested residual drop.
   const flow::SteadyResult s = solver.solve_steady(euler_steady_controls(c), control);

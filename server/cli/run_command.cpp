@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "engine/analysis/run_case.hpp"
+#include "server/parallel/row_thread_pool.hpp"
 #include "engine/core/errors.hpp"
 #include "server/cli/case_args.hpp"
 #include "server/cli/commands.hpp"
@@ -116,6 +117,9 @@ int run_command(const Args& args) {
     const simulation::Case c = resolve_case(a);
     RunControl control;
     if (!a.quiet) control.on_progress = stderr_progress();
+    // The run has the machine to itself: numerics.threads, or every core it may run on.
+    server::RowThreadPool rows(server::threads_for_run(c.numerics.threads, 1));
+    control.parallel = &rows;
     const simulation::RunResult r = analysis::run_case(c, control);
     const json result = server::result_to_json(r, c);
     if (a.out_dir) {

@@ -1,7 +1,9 @@
 #pragma once
 // The cache key of a case: SHA-256 (OpenSSL EVP) of a schema tag, the engine version and the
-// canonical case text (typed, defaults filled, keys sorted, -0 folded; server/json/case_json).
-// The engine is single-threaded and deterministic, so the worker count is not part of the key.
+// canonical case text (typed, defaults filled, keys sorted, -0 folded; server/json/case_json)
+// without numerics.threads (cache_key_case_text). The engine is deterministic and gives the same
+// bits for any thread count (engine/core/parallel_rows.hpp), so neither the worker count nor the
+// threads of a run are part of the key.
 #include <string>
 #include <string_view>
 

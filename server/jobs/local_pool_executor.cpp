@@ -10,6 +10,7 @@
 #include "engine/core/version.hpp"
 #include "server/jobs/result_files.hpp"
 #include "server/json/case_json.hpp"
+#include "server/parallel/row_thread_pool.hpp"
 
 namespace flutterlab::jobs {
 
@@ -138,6 +139,10 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
       const simulation::Case c = server::case_from_json(nlohmann::json::parse(job.case_json));
       RunControl control;
       control.cancel = &running->stop;
+      // The cores the other workers leave this job (numerics.threads overrides; the result is
+      // the same for any count).
+      server::RowThreadPool rows(server::threads_for_run(c.numerics.threads, n_workers_));
+      control.parallel = &rows;
       auto last_write = std::chrono::steady_clock::now() - std::chrono::seconds(1);
       double shown = 0.0;  // the fraction a person saw: it only grows
       control.on_progress = [&](const Progress& p) {

@@ -209,6 +209,12 @@ json case_to_json(const Case& c) {
 
 std::string canonical_case_text(const Case& c) { return case_to_json(c).dump(); }
 
+std::string cache_key_case_text(const Case& c) {
+  nlohmann::json doc = case_to_json(c);
+  doc["numerics"].erase("threads");
+  return doc.dump();
+}
+
 json case_fields_json() {
   const Case defaults;
   json fields = json::array();

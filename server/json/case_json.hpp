@@ -19,8 +19,12 @@ void apply_overrides(simulation::Case& c, const nlohmann::json& overrides);
 /// The canonical document: every field, defaults filled, numbers as doubles with -0 folded to 0.
 nlohmann::json case_to_json(const simulation::Case& c);
 
-/// The canonical text of a case (sorted keys, shortest round-trip numbers): the cache key's input.
+/// The canonical text of a case (sorted keys, shortest round-trip numbers): what a job stores and runs.
 std::string canonical_case_text(const simulation::Case& c);
+/// The cache key's input: the canonical text without the fields that cannot change the result
+/// (numerics.threads: the engine gives the same bits for any thread count), so a case run on 1 or
+/// 2 threads is one cache entry, and the keys of cases from before the field are unchanged.
+std::string cache_key_case_text(const simulation::Case& c);
 
 /// The field table as JSON documentation: path, type, unit, default, minimum, maximum, choices.
 nlohmann::json case_fields_json();

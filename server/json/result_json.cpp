@@ -120,7 +120,11 @@ json result_to_json(const simulation::RunResult& r, const simulation::Case& c) {
   json j;
   j["kind"] = std::string(simulation::to_string(r.kind));
   j["engine_version"] = engine_version;
-  j["case"] = case_to_json(c);
+  // The case as the result depends on it: numerics.threads at its default, so a result is the same
+  // document for any thread count (and one cache entry, cache_key_case_text).
+  simulation::Case as_run = c;
+  as_run.numerics.threads = 0;
+  j["case"] = case_to_json(as_run);
   json summary = json::object();
   for (const auto& [name, value] : r.summary)
     std::visit(

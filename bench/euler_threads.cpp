@@ -1,0 +1,165 @@
+// numerics.threads 2 against 1 on one run (issue 16 item 4): wall time of the same run on the
+// server's thread pool (server/parallel/row_thread_pool.hpp) and serially, interleaved run by run
+// (the machine is shared: the ratio of each round is the figure to trust), medians of several.
+//   1. NACA 0012 M 0.80 alpha 1.25, paper mesh, multigrid (4 levels, W), 6 orders;
+//   2. AGARD CT5, paper mesh, dual time with multigrid to a 2-order inner drop, 40 steps, one cycle.
+// Each pair also checks that both runs ended on the same bits (the state vector and the loads).
+// Usage: bench_euler_threads [--runs N] [--threads T] [--min-nodes K]
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/flow/euler_solver.hpp"
+#include "server/parallel/row_thread_pool.hpp"
+
+using namespace flutterlab;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+std::string load_average() {
+  std::ifstream f("/proc/loadavg");
+  std::string a, b, c;
+  f >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+const geometry::Airfoil naca0012 = geometry::Airfoil::from_name("NACA0012");
+
+struct Outcome {
+  std::vector<flow::Conserved> U;
+  double cl = 0;
+  int iterations = 0;
+};
+
+Outcome steady(ParallelRows* parallel) {
+  flow::SolverOptions o;
+  o.freestream = {0.80, 1.25 * deg_to_rad};
+  o.hinge_x = 0.75;
+  o.multigrid.levels = 4;
+  o.parallel = parallel;
+  flow::EulerSolver s(naca0012, mesh::o_mesh_preset("paper"), o);
+  flow::SteadyControls c;
+  c.residual_drop_orders = 6.0;
+  const flow::SteadyResult r = s.solve_steady(c, {});
+  return {s.state(), s.loads().cl, r.iterations};
+}
+
+struct Ct5 {
+  flow::SolverOptions o;
+  std::unique_ptr<flow::EulerSolver> start;
+  double omega = 0, period = 0;
+  mesh::SectionPose pose(double t) const {
+    mesh::SectionPose p;
+    p.alpha = (0.016 + 2.51 * std::sin(omega * t)) * deg_to_rad;
+    return p;
+  }
+  Ct5() {
+    const double mach = 0.755, k = 0.0814;
+    omega = 2.0 * k * mach;
+    period = 2.0 * pi / omega;
+    o.freestream = {mach, 0.0};
+    o.pitch_axis_x = 0.25;
+    o.hinge_x = 0.75;
+    o.multigrid.levels = 4;
+    start = std::make_unique<flow::EulerSolver>(naca0012, mesh::o_mesh_preset("paper"), o);
+    start->set_pose(pose(0.0));
+    flow::SteadyControls sc;
+    sc.residual_drop_orders = 6.0;
+    start->solve_steady(sc, {});
+  }
+  Outcome run(ParallelRows* parallel) const {
+    flow::SolverOptions od = o;
+    od.parallel = parallel;
+    flow::EulerSolver s(naca0012, mesh::o_mesh_preset("paper"), od);
+    s.copy_flow_from(*start);
+    const int steps = 40;
+    const double dt = period / steps;
+    int its = 0;
+    for (int n = 1; n <= steps; ++n) {
+      const mesh::SectionPose target = pose(n * dt);
+      its += s.step_dual_time(dt, {50, 2.0}, [&](const flow::SubiterationInfo&) { return target; }).iterations;
+    }
+    return {s.state(), s.loads().cl, its};
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 5, threads = 2, min_nodes = default_min_nodes_per_chunk;
+  for (int k = 1; k < argc; ++k)
+    if (std::strcmp(argv[k], "--runs") == 0 && k + 1 < argc) runs = std::max(1, std::atoi(argv[++k]));
+    else if (std::strcmp(argv[k], "--threads") == 0 && k + 1 < argc) threads = std::max(1, std::atoi(argv[++k]));
+    else if (std::strcmp(argv[k], "--min-nodes") == 0 && k + 1 < argc) min_nodes = std::max(1, std::atoi(argv[++k]));
+  std::printf("cores available %d; load average before: %s\n", server::available_cores(), load_average().c_str());
+  server::RowThreadPool pool(threads, min_nodes);
+  const Ct5 ct5;
+  struct Case {
+    const char* name;
+    std::function<Outcome(ParallelRows*)> run;
+    std::vector<double> wall1, wallT, cpu1, cpuT, ratio;
+    bool same = true;
+    int iterations = 0;
+  };
+  std::vector<Case> cases = {
+      {"steady NACA 0012 M 0.80 a 1.25, paper mesh, multigrid, 6 orders", steady, {}, {}, {}, {}, {}},
+      {"CT5 dual time, paper mesh, multigrid to 2 orders, 40 steps (one cycle)", [&](ParallelRows* p) { return ct5.run(p); },
+       {}, {}, {}, {}, {}}};
+  for (int r = 0; r < runs; ++r)
+    for (Case& c : cases) {
+      auto timed = [&](ParallelRows* p, std::vector<double>& wall, std::vector<double>& cpu) {
+        const double c0 = cpu_seconds();
+        const auto t0 = Clock::now();
+        Outcome o = c.run(p);
+        wall.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+        cpu.push_back(cpu_seconds() - c0);
+        return o;
+      };
+      // Alternate which goes first, so a change of the machine's load does not favour one.
+      Outcome a, b;
+      if (r % 2 == 0) {
+        a = timed(nullptr, c.wall1, c.cpu1);
+        b = timed(&pool, c.wallT, c.cpuT);
+      } else {
+        b = timed(&pool, c.wallT, c.cpuT);
+        a = timed(nullptr, c.wall1, c.cpu1);
+      }
+      c.ratio.push_back(c.wall1.back() / c.wallT.back());
+      c.iterations = a.iterations;
+      c.same = c.same && a.iterations == b.iterations && a.cl == b.cl && a.U.size() == b.U.size() &&
+               std::memcmp(a.U.data(), b.U.data(), a.U.size() * sizeof(flow::Conserved)) == 0;
+      std::printf("  round %d, %s: 1 thread %.3f s, %d threads %.3f s, ratio %.2f\n", r + 1, c.name, c.wall1.back(),
+                  threads, c.wallT.back(), c.ratio.back());
+    }
+  std::printf("threads 1 against %d (min %d nodes per chunk), medians of %d runs, wall seconds:\n", threads, min_nodes,
+              runs);
+  for (const Case& c : cases)
+    std::printf("%s (%d iterations): 1 thread %.3f s (cpu %.3f) | %d threads %.3f s (cpu %.3f) | ratio of medians "
+                "%.2fx, median of ratios %.2fx | same bits: %s\n",
+                c.name, c.iterations, median(c.wall1), median(c.cpu1), threads, median(c.wallT), median(c.cpuT),
+                median(c.wall1) / median(c.wallT), median(c.ratio), c.same ? "yes" : "NO");
+  std::printf("load average after: %s\n", load_average().c_str());
+  bool all_same = true;
+  for (const Case& c : cases) all_same = all_same && c.same;
+  return all_same ? 0 : 1;
+}

@@ -1,0 +1,73 @@
+#pragma once
+// The engine's ParallelRows (engine/core/parallel_rows.hpp) on threads: the caller plus
+// threads - 1 threads of the pool's own, kept for the pool's life. The solver hands it dozens of
+// short loops per pseudo-time step (a few to a hundred microseconds each), so:
+//  - chunk c of a loop belongs to thread c (the caller: 0), so a thread keeps working on the same
+//    rows from loop to loop and finds them in its own cache; but a chunk is claimed, not handed
+//    over: a thread that finished its own takes any chunk whose owner has not started it, so a
+//    worker the scheduler has not run (a shared, loaded machine) delays a loop by nothing, never
+//    by a time slice; which thread runs a chunk does not matter to the result (a chunk's scratch
+//    is the chunk's, the arithmetic the serial code's);
+//  - a worker spins for a few milliseconds after a loop before it sleeps on a condition
+//    variable, so a loop costs a microsecond or two to hand out instead of the tens a wake-up takes.
+//
+// One caller at a time (the engine's run is single-threaded), and no run() from inside a chunk.
+// One pool per run: the CLI's `flutterlab run` and each job of the local worker pool make one
+// (threads_for_run below); the engine only sees it through RunControl::parallel.
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "engine/core/parallel_rows.hpp"
+
+namespace flutterlab::server {
+
+class RowThreadPool final : public ParallelRows {
+ public:
+  static constexpr int max_threads = 32;
+  /// threads >= 1 (below 1: 1; at most max_threads); 1 runs every loop in the caller. min_nodes_per_chunk:
+  /// see ParallelRows (tests take 1, to split even the coarsest multigrid level). Without `steal`
+  /// every chunk runs on its own thread (tests: so each chunk's work really is on another thread).
+  explicit RowThreadPool(int threads, int min_nodes_per_chunk = default_min_nodes_per_chunk, bool steal = true);
+  ~RowThreadPool() override;
+  RowThreadPool(const RowThreadPool&) = delete;
+  RowThreadPool& operator=(const RowThreadPool&) = delete;
+
+  int concurrency() const override { return threads_; }
+  int min_nodes_per_chunk() const override { return min_nodes_; }
+  void run(int n, int chunks, ChunkFunction f) override;
+
+ private:
+  void worker(int index);
+  /// Claims (own chunk first, then any unclaimed) and runs chunks of the current loop.
+  void take_chunks(int own);
+
+  int threads_, min_nodes_;
+  bool steal_;
+  std::vector<std::thread> workers_;
+  // The current loop: (run id << 40) | (chunks << 32) | mask of the chunks claimed. f_ and n_ are
+  // written by the caller before the word names the run, and read by a thread only after it
+  // claimed a chunk of that run (so before the run can end).
+  alignas(64) std::atomic<std::uint64_t> loop_{0};
+  alignas(64) std::atomic<int> done_{0};  // chunks of the current loop finished
+  const ChunkFunction* f_ = nullptr;
+  int n_ = 0;
+  std::uint64_t run_ = 0;  // the caller's count of loops
+  std::atomic<int> sleepers_{0};
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::condition_variable wake_;
+};
+
+/// The cores this process may run on (its CPU affinity: taskset, a Slurm allocation), at least 1.
+int available_cores();
+
+/// The threads one run gets: `requested` (the case's numerics.threads) when above 0, else the
+/// cores a pool of `workers` concurrent runs leaves each, max(1, cores / workers); never more
+/// than `cores` (more threads than cores only wait for each other).
+int threads_for_run(int requested, int workers, int cores = available_cores());
+
+}  // namespace flutterlab::server

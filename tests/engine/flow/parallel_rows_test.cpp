@@ -1,0 +1,191 @@
+// The solver's loops split over grid rows (engine/core/parallel_rows.hpp) on the server's thread
+// pool give the serial bits for any thread count: steady single grid and multigrid, explicit and
+// dual-time steps, and a trial sub-iteration, on 1, 2 and 3 threads (3: an odd split of the 16
+// rings of the coarse mesh, and of every multigrid level, the pools splitting down to one node
+// per chunk, each chunk on its own thread). States are compared with memcmp, loads with ==: no
+// tolerance.
+#include "engine/core/parallel_rows.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "engine/flow/euler_solver.hpp"
+#include "engine/flow/residual_smoothing.hpp"
+#include "server/parallel/row_thread_pool.hpp"
+
+namespace flutterlab::flow {
+namespace {
+
+const geometry::Airfoil naca0012 = geometry::Airfoil::from_name("NACA0012");
+
+SolverOptions options(int levels, ParallelRows* parallel) {
+  SolverOptions o;
+  o.freestream = {0.8, 1.25 * deg_to_rad};
+  o.hinge_x = 0.75;
+  o.pitch_axis_x = 0.25;
+  o.multigrid.levels = levels;
+  o.parallel = parallel;
+  return o;
+}
+
+mesh::SectionPose pose_at(double t) {
+  mesh::SectionPose p;
+  p.alpha = 0.5 * std::sin(0.12 * t) * deg_to_rad;
+  p.xi = 0.01 * std::sin(0.12 * t);
+  p.beta = 0.3 * std::sin(0.12 * t) * deg_to_rad;
+  return p;
+}
+
+// What a run ended with: the state and the loads.
+struct Outcome {
+  std::vector<Conserved> U;
+  SectionLoads loads;
+  std::vector<double> residuals;  // the steady RMS history, or the inner drops of dual time
+};
+
+void expect_same_bits(const Outcome& a, const Outcome& b, const char* what, int threads) {
+  SCOPED_TRACE(std::string(what) + " on " + std::to_string(threads) + " threads");
+  ASSERT_EQ(a.U.size(), b.U.size());
+  EXPECT_EQ(std::memcmp(a.U.data(), b.U.data(), a.U.size() * sizeof(Conserved)), 0);
+  EXPECT_EQ(a.loads.cl, b.loads.cl);
+  EXPECT_EQ(a.loads.cd, b.loads.cd);
+  EXPECT_EQ(a.loads.cm_quarter, b.loads.cm_quarter);
+  EXPECT_EQ(a.loads.ch, b.loads.ch);
+  ASSERT_EQ(a.residuals.size(), b.residuals.size());
+  for (std::size_t k = 0; k < a.residuals.size(); ++k) EXPECT_EQ(a.residuals[k], b.residuals[k]) << k;
+}
+
+// Each run from uniform flow, on the coarse mesh (64 x 16; multigrid 64 x 16, 32 x 9, 16 x 5).
+Outcome steady(int levels, ParallelRows* parallel, int iterations) {
+  EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), options(levels, parallel));
+  SteadyControls c;
+  c.max_iterations = iterations;
+  c.residual_drop_orders = 20.0;
+  const SteadyResult r = s.solve_steady(c, {});
+  Outcome o{s.state(), s.loads(), {}};
+  for (const auto& [it, rms] : r.history) o.residuals.push_back(rms);
+  return o;
+}
+
+Outcome explicit_steps(ParallelRows* parallel) {
+  EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), options(1, parallel));
+  SteadyControls c;
+  c.max_iterations = 60;
+  s.solve_steady(c, {});
+  const double dt = s.explicit_time_step();
+  for (int n = 0; n < 6; ++n) s.step_explicit(dt, [](const StageInfo& st) { return pose_at(st.t_stage); });
+  return {s.state(), s.loads(), {}};
+}
+
+Outcome dual_time_steps(int levels, ParallelRows* parallel) {
+  EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), options(levels, parallel));
+  SteadyControls c;
+  c.max_iterations = 30;
+  s.solve_steady(c, {});
+  Outcome o;
+  const double dt = 0.5;
+  for (int n = 1; n <= 3; ++n) {
+    const mesh::SectionPose target = pose_at(n * dt);
+    const InnerConvergence ic =
+        s.step_dual_time(dt, {8, 0.0}, [&](const SubiterationInfo&) { return target; });
+    o.residuals.push_back(ic.drop_orders);
+  }
+  const SectionLoads trial = s.trial_subiteration(dt, pose_at(4 * dt));
+  o.residuals.push_back(trial.cl);
+  o.residuals.push_back(trial.cm_ea);
+  o.U = s.state();
+  o.loads = s.loads();
+  return o;
+}
+
+class ThreadCounts : public ::testing::TestWithParam<int> {};
+
+TEST_P(ThreadCounts, SteadySingleGridIsBitIdenticalToSerial) {
+  const int threads = GetParam();
+  server::RowThreadPool pool(threads, 1, false);
+  expect_same_bits(steady(1, nullptr, 80), steady(1, &pool, 80), "steady single grid", threads);
+}
+
+TEST_P(ThreadCounts, SteadyMultigridIsBitIdenticalToSerial) {
+  const int threads = GetParam();
+  server::RowThreadPool pool(threads, 1, false);
+  expect_same_bits(steady(3, nullptr, 12), steady(3, &pool, 12), "steady multigrid", threads);
+}
+
+TEST_P(ThreadCounts, ExplicitStepsAreBitIdenticalToSerial) {
+  const int threads = GetParam();
+  server::RowThreadPool pool(threads, 1, false);
+  expect_same_bits(explicit_steps(nullptr), explicit_steps(&pool), "explicit steps", threads);
+}
+
+TEST_P(ThreadCounts, DualTimeStepsAreBitIdenticalToSerial) {
+  const int threads = GetParam();
+  server::RowThreadPool pool(threads, 1, false);
+  expect_same_bits(dual_time_steps(1, nullptr), dual_time_steps(1, &pool), "dual time, single grid", threads);
+  expect_same_bits(dual_time_steps(3, nullptr), dual_time_steps(3, &pool), "dual time, multigrid", threads);
+}
+
+INSTANTIATE_TEST_SUITE_P(ParallelRows, ThreadCounts, ::testing::Values(1, 2, 3));
+
+TEST(ParallelRows, TheDefaultPoolSplitsByWorkAndGivesTheSameBits) {
+  // The pool as the server makes it (512 nodes per chunk at least): the coarse mesh's 1,024 nodes
+  // in two chunks, its coarse levels serial.
+  server::RowThreadPool pool(3);
+  EXPECT_EQ(row_chunks(&pool, 16, 64), 2);
+  EXPECT_EQ(row_chunks(&pool, 9, 32), 1);
+  EXPECT_EQ(row_chunks(nullptr, 32, 128), 1);
+  expect_same_bits(steady(3, nullptr, 12), steady(3, &pool, 12), "steady multigrid, default pool", 3);
+}
+
+TEST(ParallelRows, ChunksCoverTheRangeOnceInOrder) {
+  for (int threads : {1, 2, 3, 5}) {
+    server::RowThreadPool pool(threads, 1);
+    for (int n : {1, 2, 5, 16, 17}) {
+      const int chunks = std::min(threads, n);
+      std::vector<int> owner(static_cast<std::size_t>(n), -1), begins(static_cast<std::size_t>(chunks), -1);
+      auto mark = [&](int chunk, int b, int e) {
+        begins[static_cast<std::size_t>(chunk)] = b;
+        for (int i = b; i < e; ++i) owner[static_cast<std::size_t>(i)] = chunk;
+      };
+      pool.run(n, chunks, ChunkFunction(mark));
+      for (int c = 0; c < chunks; ++c) {
+        EXPECT_EQ(begins[static_cast<std::size_t>(c)], n * c / chunks);
+        for (int i = n * c / chunks; i < n * (c + 1) / chunks; ++i) EXPECT_EQ(owner[static_cast<std::size_t>(i)], c) << n;
+      }
+    }
+  }
+}
+
+TEST(ParallelRows, ResidualSmoothingIsBitIdenticalOnAnySplit) {
+  const int ni = 64, nj = 16;
+  std::vector<Conserved> R(static_cast<std::size_t>(ni * nj));
+  for (std::size_t k = 0; k < R.size(); ++k)
+    for (int q = 0; q < 4; ++q) R[k][q] = std::sin(0.37 * static_cast<double>(k) + q) + 0.01 * q;
+  const ResidualSmoothing smoothing(ni, nj, 0.6);
+  std::vector<Conserved> serial = R;
+  smoothing.apply(serial);
+  for (int threads : {2, 3}) {
+    server::RowThreadPool pool(threads, 1, false);
+    std::vector<Conserved> split = R;
+    smoothing.apply(split, &pool);
+    EXPECT_EQ(std::memcmp(serial.data(), split.data(), R.size() * sizeof(Conserved)), 0) << threads;
+  }
+}
+
+TEST(ParallelRows, ThreadsForARun) {
+  EXPECT_EQ(server::threads_for_run(0, 1, 2), 2);   // automatic: all the cores for one worker
+  EXPECT_EQ(server::threads_for_run(0, 2, 2), 1);   // two workers on two cores: one each
+  EXPECT_EQ(server::threads_for_run(0, 3, 8), 2);
+  EXPECT_EQ(server::threads_for_run(0, 16, 8), 1);
+  EXPECT_EQ(server::threads_for_run(1, 1, 8), 1);   // serial asked
+  EXPECT_EQ(server::threads_for_run(4, 4, 8), 4);   // asked: whatever the workers
+  EXPECT_EQ(server::threads_for_run(64, 1, 8), 8);  // never more than the cores
+  EXPECT_GE(server::available_cores(), 1);
+}
+
+}  // namespace
+}  // namespace flutterlab::flow
