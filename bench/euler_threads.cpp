@@ -16,6 +16,7 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "engine/flow/euler_solver.hpp"
@@ -103,6 +104,25 @@ struct Ct5 {
   }
 };
 
+// How much of a second core this process gets now: the work two threads of plain arithmetic do in
+// 0.3 s against one thread's (2.0: two free cores; 1.0: the machine's other load takes the second).
+double two_core_capacity() {
+  auto work = [](double seconds) {
+    const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+    long n = 0;
+    volatile double x = 1.0;
+    while (Clock::now() < end)
+      for (int k = 0; k < 10000; ++k, ++n) x = x * 1.0000001 + 1e-9;
+    return static_cast<double>(n);
+  };
+  const double one = work(0.3);
+  double a = 0, b = 0;
+  std::thread t([&] { a = work(0.3); });
+  b = work(0.3);
+  t.join();
+  return (a + b) / one;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,7 +131,8 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[k], "--runs") == 0 && k + 1 < argc) runs = std::max(1, std::atoi(argv[++k]));
     else if (std::strcmp(argv[k], "--threads") == 0 && k + 1 < argc) threads = std::max(1, std::atoi(argv[++k]));
     else if (std::strcmp(argv[k], "--min-nodes") == 0 && k + 1 < argc) min_nodes = std::max(1, std::atoi(argv[++k]));
-  std::printf("cores available %d; load average before: %s\n", server::available_cores(), load_average().c_str());
+  std::printf("cores available %d; load average before: %s; two-core capacity %.2f\n", server::available_cores(),
+              load_average().c_str(), two_core_capacity());
   server::RowThreadPool pool(threads, min_nodes);
   const Ct5 ct5;
   struct Case {
@@ -158,7 +179,7 @@ int main(int argc, char** argv) {
                 "%.2fx, median of ratios %.2fx | same bits: %s\n",
                 c.name, c.iterations, median(c.wall1), median(c.cpu1), threads, median(c.wallT), median(c.cpuT),
                 median(c.wall1) / median(c.wallT), median(c.ratio), c.same ? "yes" : "NO");
-  std::printf("load average after: %s\n", load_average().c_str());
+  std::printf("load average after: %s; two-core capacity %.2f\n", load_average().c_str(), two_core_capacity());
   bool all_same = true;
   for (const Case& c : cases) all_same = all_same && c.same;
   return all_same ? 0 : 1;

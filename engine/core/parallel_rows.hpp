@@ -51,7 +51,7 @@ class SerialRows final : public ParallelRows {
 
 /// The work below which a loop is not split: a chunk of fewer nodes costs more to hand to another
 /// core than it saves (bench_euler_threads).
-inline constexpr int default_min_nodes_per_chunk = 512;
+inline constexpr int default_min_nodes_per_chunk = 128;
 inline int ParallelRows::min_nodes_per_chunk() const { return default_min_nodes_per_chunk; }
 
 /// How many chunks a loop over n_rows rows of nodes_per_row nodes each takes on `parallel`.

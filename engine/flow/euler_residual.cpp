@@ -26,6 +26,10 @@ EulerResidual::EulerResidual(const mesh::OMesh& mesh, const mesh::EdgeTopology& 
   for (Components* c : {&U_, &fx_, &fy_, &lap_i_, &lap_j_}) c->resize(n);
   for (std::vector<double>* a : {&p_, &u_, &v_, &c_, &nu_i_, &nu_j_}) a->assign(n, 0.0);
   no_faces_.resize(static_cast<std::size_t>(ni));
+  far_flux_.resize(static_cast<std::size_t>(ni));
+  wall_flux_.resize(static_cast<std::size_t>(ni));
+  far_lambda_.assign(static_cast<std::size_t>(ni), 0.0);
+  wall_lambda_.assign(static_cast<std::size_t>(ni), 0.0);
   set_parallel(nullptr);
 }
 
@@ -260,9 +264,14 @@ void EulerResidual::evaluate(const std::vector<Conserved>& U, const mesh::FaceGe
   if (with_spectral_radius) out.spectral_radius.resize(nn);
   if (with_dissipation) out.dissipation.resize(nn);
 
-  // 1-2. The node arrays, then (they read the rows beside) the differences outwards.
+  // 1-2. The node arrays, then (they read the rows beside) the differences outwards, and the
+  //      far-field boundary's terms, split around (the same chunks of i as of j).
   for_rows(parallel_, nj, ni, [&](int, int j0, int j1) { node_arrays(U, with_spectral_radius, with_dissipation, j0, j1); });
-  if (with_dissipation) for_rows(parallel_, nj, ni, [&](int, int j0, int j1) { j_differences(j0, j1); });
+  for_rows(parallel_, nj, ni, [&](int, int j0, int j1) {
+    if (with_dissipation) j_differences(j0, j1);
+    farfield_terms(U, g, with_spectral_radius, static_cast<int>(static_cast<long>(ni) * j0 / nj),
+                   static_cast<int>(static_cast<long>(ni) * j1 / nj));
+  });
 
   // 3. Interior faces, row by row; one instantiation per combination of terms, so the flux-only
   //    stages skip the spectral radii. 4. The boundaries of the chunk's wall and far-field rows.
@@ -274,24 +283,41 @@ void EulerResidual::evaluate(const std::vector<Conserved>& U, const mesh::FaceGe
       evaluate_rows<true, false>(g, out, j0, j1, faces);
     else
       evaluate_rows<false, false>(g, out, j0, j1, faces);
-    boundaries(U, g, with_spectral_radius, j0, j1, out);
+    boundaries(g, with_spectral_radius, j0, j1, out);
   });
 }
 
-FLUTTERLAB_VECTOR_CLONES void EulerResidual::boundaries(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_spectral_radius,
-                               int j0, int j1, Residual& out) const {
+FLUTTERLAB_VECTOR_CLONES void EulerResidual::farfield_terms(const std::vector<Conserved>& U, const mesh::FaceGeometry& g,
+                                                            bool with_spectral_radius, int i0, int i1) const {
   const mesh::OMesh& m = *mesh_;
-  const int ni = m.ni(), nj = m.nj();
+  const int nj = m.nj();
   const FarfieldOutside free{freestream_.u(), freestream_.v(), 1.0, freestream_.p()};  // rho_inf = a_inf = 1
-  auto farfield_flux = [&](Index node, const Vec2& n, double w, const FarfieldOutside& e) {
+  auto farfield_flux = [&](Index node, const Vec2& n, double w, const FarfieldOutside& e, Conserved& flux,
+                           double& lambda) {
     const double len = n.norm();
     const Vec2 nh = n / len;
     const Conserved Ub = riemann_farfield_state(U[node], u_[node], v_[node], p_[node], c_[node], e, nh, w / len);
     const double ub = Ub[1] / Ub[0], vb = Ub[2] / Ub[0], pb = pressure(Ub);
     const Conserved f = flux_normal(Ub, ub, vb, pb, n);
-    for (int q = 0; q < 4; ++q) out.flux[node][q] += f[q] - w * Ub[q];
-    if (with_spectral_radius)
-      out.spectral_radius[node] += std::abs(ub * n.x() + vb * n.y() - w) + sound_speed(Ub[0], pb) * len;
+    for (int q = 0; q < 4; ++q) flux[q] = f[q] - w * Ub[q];
+    if (with_spectral_radius) lambda = std::abs(ub * n.x() + vb * n.y() - w) + sound_speed(Ub[0], pb) * len;
+  };
+  for (int i = i0; i < i1; ++i) {
+    if (options_.inner != InnerBoundary::wall)
+      farfield_flux(m.node(i, 0), g.wall_normal[i], g.wall_sweep[i], free, wall_flux_[i], wall_lambda_[i]);
+    farfield_flux(m.node(i, nj - 1), g.far_normal[i], g.far_sweep[i], outside_.empty() ? free : outside_[i],
+                  far_flux_[i], far_lambda_[i]);
+  }
+}
+
+// 4. The boundary terms of the wall and far-field rows, added after the faces' balances.
+FLUTTERLAB_VECTOR_CLONES void EulerResidual::boundaries(const mesh::FaceGeometry& g, bool with_spectral_radius, int j0,
+                                                        int j1, Residual& out) const {
+  const mesh::OMesh& m = *mesh_;
+  const int ni = m.ni(), nj = m.nj();
+  auto add = [&](Index node, const Conserved& flux, double lambda) {
+    for (int q = 0; q < 4; ++q) out.flux[node][q] += flux[q];
+    if (with_spectral_radius) out.spectral_radius[node] += lambda;
   };
   if (j0 == 0)
     for (int i = 0; i < ni; ++i) {
@@ -303,12 +329,11 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::boundaries(const std::vector<Conser
         out.flux[n][3] += p_[n] * g.wall_sweep[i];
         if (with_spectral_radius) out.spectral_radius[n] += c_[n] * nw.norm();
       } else {
-        farfield_flux(n, nw, g.wall_sweep[i], free);
+        add(n, wall_flux_[i], wall_lambda_[i]);
       }
     }
   if (j1 == nj)
-    for (int i = 0; i < ni; ++i)
-      farfield_flux(m.node(i, nj - 1), g.far_normal[i], g.far_sweep[i], outside_.empty() ? free : outside_[i]);
+    for (int i = 0; i < ni; ++i) add(m.node(i, nj - 1), far_flux_[i], far_lambda_[i]);
 }
 
 }  // namespace flutterlab::flow

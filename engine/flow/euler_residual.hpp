@@ -112,8 +112,9 @@ class EulerResidual {
   void node_arrays(const std::vector<Conserved>& U, bool with_spectral_radius, bool with_dissipation, int j0,
                    int j1) const;
   void j_differences(int j0, int j1) const;
-  void boundaries(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_spectral_radius, int j0,
-                  int j1, Residual& out) const;
+  void farfield_terms(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_spectral_radius, int i0,
+                      int i1) const;
+  void boundaries(const mesh::FaceGeometry& g, bool with_spectral_radius, int j0, int j1, Residual& out) const;
 
   const mesh::OMesh* mesh_;
   const mesh::EdgeTopology* topo_;
@@ -127,6 +128,11 @@ class EulerResidual {
   mutable Components U_, fx_, fy_, lap_i_, lap_j_;
   mutable std::vector<double> p_, u_, v_, c_, nu_i_, nu_j_;
   mutable std::vector<ChunkFaces> chunk_faces_;
+  // The Riemann far-field boundary's flux and spectral radius per node around, of the far-field
+  // row and (inner boundary farfield) the wall row: computed split over i before the faces, so
+  // the chunk with the row only adds them.
+  mutable std::vector<Conserved> far_flux_, wall_flux_;
+  mutable std::vector<double> far_lambda_, wall_lambda_;
   RowFaces no_faces_;
 };
 }  // namespace flutterlab::flow

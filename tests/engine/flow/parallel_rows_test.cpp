@@ -132,11 +132,12 @@ TEST_P(ThreadCounts, DualTimeStepsAreBitIdenticalToSerial) {
 INSTANTIATE_TEST_SUITE_P(ParallelRows, ThreadCounts, ::testing::Values(1, 2, 3));
 
 TEST(ParallelRows, TheDefaultPoolSplitsByWorkAndGivesTheSameBits) {
-  // The pool as the server makes it (512 nodes per chunk at least): the coarse mesh's 1,024 nodes
-  // in two chunks, its coarse levels serial.
+  // The pool as the server makes it (128 nodes per chunk at least): the coarse mesh's 1,024 nodes
+  // in three chunks, its 32 x 9 level in two, its 16 x 5 level serial.
   server::RowThreadPool pool(3);
-  EXPECT_EQ(row_chunks(&pool, 16, 64), 2);
-  EXPECT_EQ(row_chunks(&pool, 9, 32), 1);
+  EXPECT_EQ(row_chunks(&pool, 16, 64), 3);
+  EXPECT_EQ(row_chunks(&pool, 9, 32), 2);
+  EXPECT_EQ(row_chunks(&pool, 5, 16), 1);
   EXPECT_EQ(row_chunks(nullptr, 32, 128), 1);
   expect_same_bits(steady(3, nullptr, 12), steady(3, &pool, 12), "steady multigrid, default pool", 3);
 }
