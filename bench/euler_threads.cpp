@@ -4,7 +4,10 @@
 //   1. NACA 0012 M 0.80 alpha 1.25, paper mesh, multigrid (4 levels, W), 6 orders;
 //   2. AGARD CT5, paper mesh, dual time with multigrid to a 2-order inner drop, 40 steps, one cycle.
 // Each pair also checks that both runs ended on the same bits (the state vector and the loads).
-// Usage: bench_euler_threads [--runs N] [--threads T] [--min-nodes K]
+// The machine is shared: each report gives the load average and the two-core capacity of the
+// moment (two threads' work against one's; 2.0 = a free second core), and --capacity prints only
+// that (to wait for a quiet moment).
+// Usage: bench_euler_threads [--runs N] [--threads T] [--min-nodes K] [--capacity]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -123,6 +126,33 @@ double two_core_capacity() {
   return (a + b) / one;
 }
 
+// A serial executor that splits like a two-thread pool and times each chunk: what two free cores
+// could do with the run, T - (time in split loops) + (the longer chunk of each loop), before the
+// cost of handing the loops out (measured: about a microsecond a loop on the shared machine).
+class TimingRows final : public ParallelRows {
+ public:
+  TimingRows(int threads, int min_nodes) : threads_(threads), min_nodes_(min_nodes) {}
+  int concurrency() const override { return threads_; }
+  int min_nodes_per_chunk() const override { return min_nodes_; }
+  void run(int n, int chunks, ChunkFunction f) override {
+    double longest = 0.0;
+    for (int c = 0; c < chunks; ++c) {
+      const auto t0 = Clock::now();
+      f(c, static_cast<int>(static_cast<long>(n) * c / chunks), static_cast<int>(static_cast<long>(n) * (c + 1) / chunks));
+      const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+      in_loops += t;
+      longest = std::max(longest, t);
+    }
+    critical += longest;
+    ++loops;
+  }
+  double in_loops = 0.0, critical = 0.0;
+  long loops = 0;
+
+ private:
+  int threads_, min_nodes_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -131,6 +161,10 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[k], "--runs") == 0 && k + 1 < argc) runs = std::max(1, std::atoi(argv[++k]));
     else if (std::strcmp(argv[k], "--threads") == 0 && k + 1 < argc) threads = std::max(1, std::atoi(argv[++k]));
     else if (std::strcmp(argv[k], "--min-nodes") == 0 && k + 1 < argc) min_nodes = std::max(1, std::atoi(argv[++k]));
+    else if (std::strcmp(argv[k], "--capacity") == 0) {  // only the two-core capacity of the moment
+      std::printf("%.2f\n", two_core_capacity());
+      return 0;
+    }
   std::printf("cores available %d; load average before: %s; two-core capacity %.2f\n", server::available_cores(),
               load_average().c_str(), two_core_capacity());
   server::RowThreadPool pool(threads, min_nodes);
@@ -179,6 +213,18 @@ int main(int argc, char** argv) {
                 "%.2fx, median of ratios %.2fx | same bits: %s\n",
                 c.name, c.iterations, median(c.wall1), median(c.cpu1), threads, median(c.wallT), median(c.cpuT),
                 median(c.wall1) / median(c.wallT), median(c.ratio), c.same ? "yes" : "NO");
+  // The split's own limit, from one serial run per case timed chunk by chunk.
+  for (Case& c : cases) {
+    TimingRows timing(threads, min_nodes);
+    const auto t0 = Clock::now();
+    c.run(&timing);
+    const double total = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double two = total - timing.in_loops + timing.critical;
+    std::printf("%s: split loops %.0f %% of the serial run (%ld loops, %.1f us each on average); on %d free cores "
+                "at most %.2fx before the hand-out cost (%.2fx at 1 us a loop)\n",
+                c.name, 100.0 * timing.in_loops / total, timing.loops, 1e6 * timing.in_loops / timing.loops, threads,
+                total / two, total / (two + 1e-6 * timing.loops));
+  }
   std::printf("load average after: %s; two-core capacity %.2f\n", load_average().c_str(), two_core_capacity());
   bool all_same = true;
   for (const Case& c : cases) all_same = all_same && c.same;
