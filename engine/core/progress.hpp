@@ -1,12 +1,14 @@
 #pragma once
 // How a run talks to whoever started it (docs/design.md 1): a progress callback, a cancellation
-// flag and the store of identified models. The engine owns no threads; the server passes these in.
+// flag, the store of identified models and the cores it may use. The engine owns no threads; the
+// server passes these in.
 #include <atomic>
 #include <functional>
 #include <limits>
 #include <string>
 
 #include "engine/core/errors.hpp"
+#include "engine/core/parallel_rows.hpp"
 
 namespace flutterlab {
 
@@ -27,6 +29,9 @@ struct RunControl {
   ProgressCallback on_progress;                 // may be empty
   const std::atomic<bool>* cancel = nullptr;    // may be null
   simulation::ModelStore* models = nullptr;     // identified models to reuse and keep; may be null
+  // The executor the Euler solver splits its grid loops on (server/parallel's thread pool, sized
+  // by numerics.threads or the cores the runner leaves the run); null: serial. Not owned.
+  ParallelRows* parallel = nullptr;
 
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
   /// Throws Cancelled when the flag is set; call at least once per time step or iteration.
@@ -45,6 +50,7 @@ struct RunControl {
     RunControl c;
     c.cancel = cancel;
     c.models = models;
+    c.parallel = parallel;
     if (on_progress)
       c.on_progress = [parent = on_progress, lo, hi, name = std::move(stage), own_stages](const Progress& p) {
         Progress q = p;

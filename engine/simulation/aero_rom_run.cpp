@@ -116,7 +116,7 @@ Case rom_identification_case(const Case& c) {
 RunResult run_aero_rom(const Case& c, const RunControl& control) {
   const double pitch_axis = 0.5 * (1.0 + c.structure.a_h);
   flow::EulerSolver solver(geometry::Airfoil::from_name(c.airfoil.name), euler_mesh_options(c),
-                           euler_solver_options(c, pitch_axis));
+                           euler_solver_options(c, pitch_axis, control));
   solver.set_uniform_flow();
   solver.set_pose(mesh::SectionPose{});
   // The pulse responses are differences from this flow: converged far below their size.

@@ -11,6 +11,7 @@
 #include "server/jobs/result_files.hpp"
 #include "server/jobs/stored_models.hpp"
 #include "server/json/case_json.hpp"
+#include "server/parallel/row_thread_pool.hpp"
 
 namespace flutterlab::jobs {
 
@@ -141,6 +142,10 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
       control.cancel = &running->stop;
       StoredModels models(*ctx_.store, ctx_.data_dir);  // euler_rom: identified models, shared by every job
       control.models = &models;
+      // The cores the other workers leave this job (numerics.threads overrides; the result is
+      // the same for any count).
+      server::RowThreadPool rows(server::threads_for_run(c.numerics.threads, n_workers_));
+      control.parallel = &rows;
       auto last_write = std::chrono::steady_clock::now() - std::chrono::seconds(1);
       double shown = 0.0;  // the fraction a person saw: it only grows
       control.on_progress = [&](const Progress& p) {
