@@ -33,11 +33,8 @@ function(flutterlab_test_suite name label)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${relabel})
 endfunction()
 
-foreach(folder core geometry mesh flow structure linear_aero control rom simulation analysis)
-  flutterlab_test_suite(engine_${folder}_tests unit DIRS engine/${folder} LIBS flutterlab_engine)
-endforeach()
 flutterlab_test_suite(equations_tests unit DIRS equations LIBS flutterlab_equations)
-foreach(folder core geometry mesh structure linear_aero control simulation analysis)
+foreach(folder core geometry mesh structure linear_aero control rom simulation analysis)
   flutterlab_test_suite(engine_${folder}_tests unit DIRS engine/${folder} LIBS flutterlab_engine)
 endforeach()
 # The flow's tests also run the solver on server/parallel's thread pool (the same bits for any count).
