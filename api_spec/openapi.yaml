@@ -379,13 +379,14 @@ paths:
       - $ref: '#/components/parameters/JobId'
     get:
       operationId: getJobResult
-      summary: The result of a succeeded job, as JSON (whole or one part) or (Accept text/csv) the time histories as CSV
+      summary: The result of a succeeded job, as JSON (whole or one part) or (Accept text/csv) the time histories as
+        CSV
       tags: [ jobs ]
       parameters:
         - name: table
           in: query
-          description: with Accept text/csv, a result table (e.g. a sweep's points) instead of the histories;
-            with `part=table`, the table to answer as JSON
+          description: with Accept text/csv, a result table (e.g. a sweep's points) instead of the histories; with
+            `part=table`, the table to answer as JSON
           schema:
             type: string
         - name: part
@@ -1285,7 +1286,8 @@ components:
             type: string
         fields_tbar:
           type: array
-          description: on `?part=summary` answers of results with flow-field snapshots, their instants (`?part=fields&snapshot=K`)
+          description: on `?part=summary` answers of results with flow-field snapshots, their instants
+            (`?part=fields&snapshot=K`)
           items:
             type: [ number, 'null' ]
         table_order:
@@ -1849,10 +1851,10 @@ components:
               x-unit: ""
             threads:
               description: "Threads of one Euler run: the residual, smoothing and updates split over grid rows. 0:
-                automatic, the cores the runner leaves the run (flutterlab run: the machine's; a server with W
-                workers: cores / W, at least 1); 1: serial. At most the machine's cores are used. The result
-                is the same to the bit for any count, so it is not part of the result cache key. Unit:
-                threads."
+                automatic, which is 1 thread for now (2 threads measured 0.63-1.0x of one on the 2-core
+                machine: docs/engine.md, Threads); 1: serial; 2 or more: that many, at most the machine's
+                cores. The result is the same to the bit for any count, so it is not part of the result cache
+                key. Unit: threads."
               type: integer
               minimum: 0
               maximum: 32
