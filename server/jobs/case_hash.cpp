@@ -1,5 +1,8 @@
 #include "server/jobs/case_hash.hpp"
 
+#include "engine/core/version.hpp"
+#include "server/json/case_json.hpp"
+
 #include <openssl/evp.h>
 
 #include <memory>
@@ -31,6 +34,10 @@ std::string case_input_hash(std::string_view canonical_case_text, std::string_vi
   text += '\n';
   text += canonical_case_text;
   return sha256_hex(text);
+}
+
+std::string input_hash_of(const simulation::Case& c) {
+  return case_input_hash(server::cache_key_case_text(c), engine_version);
 }
 
 }  // namespace flutterlab::jobs

@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "engine/simulation/case.hpp"
+
 namespace flutterlab::jobs {
 
 /// Lower-case hex SHA-256 of `text`.
@@ -14,5 +16,9 @@ std::string sha256_hex(std::string_view text);
 
 /// sha256_hex("flutterlab-case-v1\n" + engine_version + "\n" + canonical_case_text).
 std::string case_input_hash(std::string_view canonical_case_text, std::string_view engine_version);
+
+/// The cache key of case c with this build's engine: case_input_hash(cache_key_case_text(c),
+/// engine_version). Every key of the result cache is made here (jobs, cluster points, stored models).
+std::string input_hash_of(const simulation::Case& c);
 
 }  // namespace flutterlab::jobs

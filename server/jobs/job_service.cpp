@@ -49,7 +49,7 @@ Submission JobService::submit(const simulation::Case& c, const std::optional<std
   store::NewJob job;
   job.kind = std::string(simulation::to_string(c.kind));
   job.case_json = server::canonical_case_text(c);
-  job.input_hash = case_input_hash(server::cache_key_case_text(c), engine_version);
+  job.input_hash = input_hash_of(c);
   job.idempotency_key = idempotency_key;
   job.label = label;
   job.max_queued = limits_.max_queued;

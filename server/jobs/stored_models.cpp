@@ -12,7 +12,7 @@
 namespace flutterlab::jobs {
 
 std::string StoredModels::key(const simulation::Case& identification) {
-  return case_input_hash(server::canonical_case_text(identification), engine_version);
+  return input_hash_of(identification);  // the key a job of the identification case has
 }
 
 std::optional<simulation::RunResult> StoredModels::find(const simulation::Case& identification) {

@@ -132,7 +132,7 @@ void SlurmExecutor::submit(const store::JobRecord& job) {
     json point_rows = json::array();
     std::vector<std::string> documents;
     for (const simulation::Case& p : points) {
-      const std::string hash = case_input_hash(server::cache_key_case_text(p), engine_version);
+      const std::string hash = jobs::input_hash_of(p);
       if (const std::optional<store::ResultEntry> cached = find_intact_result(*ctx_.store, ctx_.data_dir, hash)) {
         point_rows.push_back({{"cached", cached->path}, {"hash", hash}});
       } else {
