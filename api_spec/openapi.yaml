@@ -2354,7 +2354,7 @@ components:
               x-unit: deg
             steps_per_chord:
               description: "Identification: dual-time steps per chord of travel (dt = 1 / (M steps_per_chord) c / a_inf); 10
-                resolves reduced frequencies to about 0.8 with 8 steps per period. Unit: steps."
+                gives 39 steps per period at k 0.8 (a period is pi / k chords of travel). Unit: steps."
               type: integer
               minimum: 4
               maximum: 40

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/analysis/first_harmonic.hpp"
 #include "engine/analysis/run_case.hpp"
 #include "engine/core/types.hpp"
 #include "engine/simulation/aero_rom_run.hpp"
@@ -25,25 +26,6 @@ using Clock = std::chrono::steady_clock;
 namespace {
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// First harmonic of the last cycle of a forced run's column: amplitude and phase (deg) against sin.
-std::complex<double> harmonic(const simulation::TimeHistory& h, const std::vector<double>& y) {
-  const std::size_t n = h.tbar.size();
-  const double t_end = h.tbar.back();
-  double a = 0.0, b = 0.0;
-  int count = 0;
-  for (std::size_t i = 1; i < n; ++i) {
-    if (h.tbar[i] <= t_end - 1.0 + 1e-9) continue;
-    const double phase = 2.0 * pi * h.tbar[i];
-    a += y[i] * std::sin(phase);
-    b += y[i] * std::cos(phase);
-    ++count;
-  }
-  // y ~ m + A sin + B cos: (A, B) = 2/N sums over one period; as a complex amplitude A + i B... against sin:
-  // y = Re(H e^{i w t}) / with input sin(w t) = Re(-i e^{i w t}): H = (A + i B) * ... computed below.
-  const double A = 2.0 * a / count, B = 2.0 * b / count;
-  // y = A sin + B cos = Re((B - i A) e^{iwt}); input sin = Re(-i e^{iwt}): H = (B - i A) / (-i) = A + i B.
-  return {A, B};
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,7 +120,7 @@ int main(int argc, char** argv) {
         const std::vector<double>* cols[3] = {&h.cl, &h.cm, &h.ch};
         std::printf("%5.2f  %-6s", k, input == 1 ? "pitch" : "flap");
         for (int y = 0; y < 3; ++y) {
-          const std::complex<double> e = harmonic(h, *cols[y]) / amp;
+          const std::complex<double> e = analysis::first_harmonic(h.tbar, *cols[y]) / amp;
           const std::complex<double> model = H(y, input);
           std::printf("  %+7.4f %+6.2f", std::abs(model) / std::abs(e) - 1.0,
                       std::remainder((std::arg(model) - std::arg(e)) * rad_to_deg, 360.0));

@@ -13,6 +13,16 @@
 
 namespace flutterlab::analysis {
 
+void record_flutter_point(const simulation::Case& c, bool found, double ubar, double frequency_ratio,
+                          simulation::RunResult& r) {
+  r.set("flutter_found", found);
+  if (!found) return;
+  r.set("flutter_ubar", ubar);
+  r.set("flutter_frequency_ratio", frequency_ratio);
+  r.set("flutter_reduced_frequency", frequency_ratio / ubar);
+  r.set("flutter_speed_index", ubar / std::sqrt(c.structure.mu));
+}
+
 std::vector<simulation::TableView> vg_vf_views(const std::string& method, const std::string& style) {
   using simulation::axis;
   simulation::TableView vg = simulation::plot_view("V-g (" + method + "): damping against Ubar",

@@ -18,6 +18,11 @@ namespace flutterlab::analysis {
 /// series per mode, the flutter point (zero damping) and the static divergence speed marked.
 std::vector<simulation::TableView> vg_vf_views(const std::string& method, const std::string& style);
 
+/// Summary flutter_found and, when found, flutter_ubar, flutter_frequency_ratio,
+/// flutter_reduced_frequency (= frequency ratio / Ubar) and flutter_speed_index (Ubar / sqrt(mu)).
+void record_flutter_point(const simulation::Case& c, bool found, double ubar, double frequency_ratio,
+                          simulation::RunResult& r);
+
 struct TheodorsenFlutter {
   linear_aero::FlutterPoint exact;  // exact C(k), 3 DOF (plunge, pitch, flap) or 2
   linear_aero::FlutterPoint jones;  // Jones' C(k): what the time-domain model has

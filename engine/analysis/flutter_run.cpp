@@ -62,13 +62,7 @@ simulation::RunResult run_flutter_by_responses(const simulation::Case& c, const 
       o);
   simulation::RunResult r;
   r.kind = c.kind;
-  r.set("flutter_found", b.found);
-  if (b.found) {
-    r.set("flutter_ubar", b.ubar);
-    r.set("flutter_frequency_ratio", b.frequency_ratio);
-    r.set("flutter_reduced_frequency", b.frequency_ratio / b.ubar);
-    r.set("flutter_speed_index", b.ubar / std::sqrt(c.structure.mu));
-  }
+  record_flutter_point(c, b.found, b.ubar, b.frequency_ratio, r);
   simulation::ResultTable t;
   t.name = "trials";
   t.columns = {"ubar", "growth_rate_per_tbar", "frequency_ratio"};

@@ -17,18 +17,15 @@ namespace {
 using cd = std::complex<double>;
 constexpr double oscillatory = 1e-8;  // |omega| below this: a real eigenvalue
 
-double flutter_growth(const std::vector<cd>& ev) {
+// The largest real part of the oscillatory eigenvalues (flutter) or of the real ones (divergence).
+double largest_real_part(const std::vector<cd>& ev, bool of_oscillatory) {
   double g = -std::numeric_limits<double>::infinity();
   for (const cd& l : ev)
-    if (std::abs(l.imag()) > oscillatory) g = std::max(g, l.real());
+    if ((std::abs(l.imag()) > oscillatory) == of_oscillatory) g = std::max(g, l.real());
   return g;
 }
-double divergence_growth(const std::vector<cd>& ev) {
-  double g = -std::numeric_limits<double>::infinity();
-  for (const cd& l : ev)
-    if (std::abs(l.imag()) <= oscillatory) g = std::max(g, l.real());
-  return g;
-}
+double flutter_growth(const std::vector<cd>& ev) { return largest_real_part(ev, true); }
+double divergence_growth(const std::vector<cd>& ev) { return largest_real_part(ev, false); }
 // The root of f in (lo, hi), f(lo) < 0 <= f(hi), by Illinois false position to a relative 1e-10 (a
 // handful of evaluations where f is smooth; bisection steps where it is not).
 template <class F>
@@ -128,12 +125,8 @@ simulation::RunResult run_flutter_rom(const simulation::Case& c, const RunContro
   const RomFlutter f = compute_rom_flutter(c, *rom.model);
   simulation::RunResult r;
   r.kind = c.kind;
-  r.set("flutter_found", f.found);
+  record_flutter_point(c, f.found, f.ubar, f.frequency_ratio, r);
   if (f.found) {
-    r.set("flutter_ubar", f.ubar);
-    r.set("flutter_frequency_ratio", f.frequency_ratio);
-    r.set("flutter_reduced_frequency", f.frequency_ratio / f.ubar);
-    r.set("flutter_speed_index", f.ubar / std::sqrt(c.structure.mu));
     r.set("flutter_margin", c.speed.ubar / f.ubar - 1.0);
     if (!f.critical_is_structural)
       r.notes.push_back("the eigenvalue that crosses at flutter_ubar is not one of the followed structural modes: "

@@ -8,6 +8,7 @@
 
 #include "engine/analysis/closed_loop_summary.hpp"
 #include "engine/core/types.hpp"
+#include "engine/simulation/aero_rom_run.hpp"
 #include "engine/simulation/case_fields.hpp"
 #include "engine/simulation/closed_loop_run.hpp"
 #include "engine/simulation/table_views.hpp"
@@ -201,11 +202,13 @@ simulation::RunResult run_suppression_map(const simulation::Case& c, const RunCo
     results.push_back(std::move(r));
   }
   simulation::RunResult result = gather_map(c, results);
-  if (c.map.aero_model == simulation::AeroModel::euler_rom && !results.empty()) {
-    for (const std::string& note : results.front().notes)
-      if (note.rfind("euler_rom: the reduced-order model", 0) == 0) result.notes.push_back(note);
-    for (const char* key : {"rom_reused", "rom_key", "rom_order", "rom_validation_error_max"})
-      if (const simulation::SummaryValue* v = results.front().find(key)) result.set(key, *v);
+  if (start.rom) {  // euler_rom: the one model of the grid's runs, and the largest motion any of them had
+    double peak_alpha = 0.0, peak_beta = 0.0;
+    for (const simulation::RunResult& r : results) {
+      peak_alpha = std::max(peak_alpha, number(r, "peak_alpha_deg"));
+      peak_beta = std::max(peak_beta, number(r, "peak_beta_deg"));
+    }
+    simulation::record_rom_use(c, *start.rom, peak_alpha, peak_beta, result);
   }
   if (verify) verify_with_full_euler(c, runs, results, result, control.part(0.5, 1.0, ""));
   control.report({1.0, "done"});

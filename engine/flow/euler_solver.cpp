@@ -320,6 +320,7 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
   fine.hybrid = !coarse_.empty() && options_.multigrid.hybrid_smoother;
   InnerConvergence out;
   double first = 0.0;
+  bool at_floor = false;
   for (int s = 0; s < inner.max_iterations; ++s) {
     const SectionPose next = on_sub(SubiterationInfo{s, t_ + dt, loads_of(U_, x_new, pose)});
     const bool moved = !mesh::same_position(next, pose);
@@ -342,11 +343,11 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
     out.iterations = s + 1;
     out.drop_orders = first > 0.0 && rms > 0.0 ? std::log10(first / rms) : 0.0;
     if (inner.drop_orders > 0.0 && s > 0 && out.drop_orders >= inner.drop_orders) break;
-    if (inner.residual_floor > 0.0 && s > 0 && rms <= inner.residual_floor) break;
+    at_floor = inner.residual_floor > 0.0 && s > 0 && rms <= inner.residual_floor;
+    if (at_floor) break;
   }
   out.first_residual = first;
-  out.reached = !(inner.drop_orders > 0.0) || out.drop_orders >= inner.drop_orders ||
-                (inner.residual_floor > 0.0 && first > 0.0 && first / std::pow(10.0, out.drop_orders) <= inner.residual_floor);
+  out.reached = !(inner.drop_orders > 0.0) || out.drop_orders >= inner.drop_orders || at_floor;
   level.x_new = std::move(x_new);
   level.V_new = std::move(V_new);
   level.pose = pose;

@@ -70,6 +70,8 @@ void RomSection::build() {
     W_.block(nf, 1, nf, 1) = -P * Cfp;
     W_.block(nf, 2, nf, 1) = -P * Mfp;
     W_.block(2 * nf, 0, n, 1) = T_ * rom_.B.col(p);
+    Mff_lu_.compute(Mff);  // M_ff dq_f' + M_fp dbeta' = 0 at a jump of the flap's rate
+    Mfp_ = Mfp;
   }
   if (spring_anchor_) W_.block(nf, 0, nf, 1) = P.col(2) * K(2, 2);  // the flap row gains K_bb beta_a
   cached_dtau_ = -1.0;
@@ -108,16 +110,7 @@ void RomSection::step(double dtau, const structure::FlapTrajectory* flap) {
   if (prescribed_ >= 0) {
     // A jump of the flap's rate keeps the free coordinates' generalized momentum continuous.
     const double jump = trajectory.start.beta_rate - w_.beta_rate;
-    if (jump != 0.0) {
-      const Mat3& M = section_.M();
-      Eigen::MatrixXd Mff(nf, nf);
-      Eigen::VectorXd Mfp(nf);
-      for (int a = 0; a < nf; ++a) {
-        Mfp(a) = M(free_[a], prescribed_);
-        for (int b = 0; b < nf; ++b) Mff(a, b) = M(free_[a], free_[b]);
-      }
-      z_.segment(nf, nf) -= Mff.partialPivLu().solve(Mfp * jump);
-    }
+    if (jump != 0.0) z_.segment(nf, nf) -= Mff_lu_.solve(Mfp_ * jump);
   }
   if (dtau != cached_dtau_) {
     Eigen::MatrixXd E = Eigen::MatrixXd::Zero(nz + 4, nz + 4);

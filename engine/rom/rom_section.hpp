@@ -9,6 +9,7 @@
 // matrix exponential (cached per step length). dynamics() is the system matrix of z for the
 // eigenvalues of the coupled section (flutter).
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include "engine/rom/aero_rom.hpp"
 #include "engine/structure/section_dynamics.hpp"
@@ -50,6 +51,9 @@ class RomSection {
   Eigen::MatrixXd F_;          // d z / d tau = F z + W (w, w', w'') + f1
   Eigen::MatrixXd W_;          // columns of w, w', w''
   Eigen::VectorXd f1_;         // the steady load's term
+  // Driven flap: M_ff (factored) and M_fp, for the free velocities' jump at a jump of the flap's rate.
+  Eigen::PartialPivLU<Eigen::MatrixXd> Mff_lu_;
+  Eigen::VectorXd Mfp_;
   Eigen::VectorXd z_;
   structure::FlapMotion w_;    // the prescribed trajectory at the last step's end
   structure::SectionState state_;

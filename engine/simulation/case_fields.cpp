@@ -395,7 +395,7 @@ std::vector<FieldSpec> make_case_fields() {
                      "radians as h / b), well inside the linear range."));
   f.push_back(number("rom.steps_per_chord", &Case::rom, &RomSpec::steps_per_chord, "steps", between(4, 40),
                      "Identification: dual-time steps per chord of travel (dt = 1 / (M steps_per_chord) c / a_inf); "
-                     "10 resolves reduced frequencies to about 0.8 with 8 steps per period."));
+                     "10 gives 39 steps per period at k 0.8 (a period is pi / k chords of travel)."));
   f.push_back(number("rom.chords", &Case::rom, &RomSpec::chords, "chords", between(5, 200),
                      "Identification: length of each pulse response in chords of travel (the loads must have settled)."));
   f.push_back(number("rom.inner_drop_orders", &Case::rom, &RomSpec::inner_drop_orders, "orders", between(1, 8),

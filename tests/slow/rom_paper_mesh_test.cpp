@@ -9,6 +9,7 @@
 #include <complex>
 #include <cstdio>
 
+#include "engine/analysis/first_harmonic.hpp"
 #include "engine/analysis/run_case.hpp"
 #include "engine/core/types.hpp"
 #include "engine/simulation/aero_rom_run.hpp"
@@ -47,18 +48,6 @@ void expect_flutter_agrees(double mach, double tolerance_ubar) {
 TEST(RomPaperMesh, Naca64A006FlutterAtMach085WithinTwoPerCentOfFullEuler) { expect_flutter_agrees(0.85, 0.02); }
 TEST(RomPaperMesh, Naca64A006FlutterAtMach03WithinOnePerCentOfFullEuler) { expect_flutter_agrees(0.3, 0.01); }
 
-std::complex<double> first_harmonic(const TimeHistory& h, const std::vector<double>& y) {
-  double a = 0.0, b = 0.0;
-  int n = 0;
-  for (std::size_t i = 1; i < h.tbar.size(); ++i) {
-    if (h.tbar[i] <= h.tbar.back() - 1.0 + 1e-9) continue;
-    a += y[i] * std::sin(2.0 * pi * h.tbar[i]);
-    b += y[i] * std::cos(2.0 * pi * h.tbar[i]);
-    ++n;
-  }
-  return {2.0 * a / n, 2.0 * b / n};
-}
-
 TEST(RomPaperMesh, ForcedPitchAndFlapHarmonicsWithinThreePerCentAndThreeDegrees) {
   const Case base = find_preset("open_loop_64a006")->value;
   const rom::AeroRom m = rom_from_result(run_aero_rom(rom_identification_case(base)));
@@ -75,7 +64,7 @@ TEST(RomPaperMesh, ForcedPitchAndFlapHarmonicsWithinThreePerCentAndThreeDegrees)
       const Eigen::Matrix3cd H = rom::frequency_response(m, 2.0 * k * base.flow.mach);
       const std::vector<double>* loads[3] = {&r.history->cl, &r.history->cm, &r.history->ch};
       for (int y = 0; y < 3; ++y) {
-        const std::complex<double> euler = first_harmonic(*r.history, *loads[y]) / (0.1 * deg_to_rad);
+        const std::complex<double> euler = analysis::first_harmonic(r.history->tbar, *loads[y]) / (0.1 * deg_to_rad);
         const std::complex<double> model = H(y, input);
         const double phase = std::remainder((std::arg(model) - std::arg(euler)) * rad_to_deg, 360.0);
         std::printf("k %.2f %s load %d: amplitude ratio %.4f, phase %+.2f deg\n", k, input == 1 ? "pitch" : "flap", y,

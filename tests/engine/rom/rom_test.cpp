@@ -12,6 +12,8 @@
 #include "engine/rom/aero_rom.hpp"
 #include "engine/rom/era.hpp"
 #include "engine/rom/rom_section.hpp"
+#include "engine/simulation/coupled_run.hpp"
+#include "engine/simulation/presets.hpp"
 #include "engine/structure/section_dynamics.hpp"
 
 namespace flutterlab::rom {
@@ -104,18 +106,9 @@ TEST(AeroRomContinuous, ModeAtTheNyquistFrequencyIsRefusedNamingTheField) {
 // ---------------------------------------------------------------------------------------------
 // The coupled section with model loads.
 
+// The paper's NACA 64A006 section (a_h -0.2, flap hinge at 0.75 c), as the preset has it.
 structure::SectionParameters paper_section() {
-  structure::SectionParameters s;
-  s.a_h = -0.2;
-  s.x_alpha = 0.2;
-  s.r_alpha = 0.5385;
-  s.omega_h_over_omega_alpha = 0.3434;
-  s.mu = 35.0;
-  s.x_beta = 0.008;
-  s.r_beta = 0.06;
-  s.omega_beta_over_omega_alpha = 1.5;
-  s.c_beta = 0.5;
-  return s;
+  return simulation::section_parameters(simulation::find_preset("open_loop_64a006")->value);
 }
 
 // A model of the loads with lag dynamics: 4 states, stable, coupling every input to every load.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 
+#include "engine/analysis/first_harmonic.hpp"
 #include "engine/analysis/run_case.hpp"
 #include "engine/core/types.hpp"
 #include "engine/simulation/aero_rom_run.hpp"
@@ -47,25 +48,13 @@ TEST_F(AeroRomCoarse, IdentificationIsCheckedAgainstACombinedExcitation) {
   EXPECT_EQ(store_->puts(), 1);
   EXPECT_GE(m.order(), 8);
   EXPECT_LT(rom::largest_growth_rate(m), 0.0) << "the flow about the section at rest is stable";
-  // At 0.5 deg the transonic flow is not quite linear: the check says how far (regression band of
-  // what the defaults give, measured: Cl 0.4 %, Cm 2.5 %, Ch 1 % on this mesh).
+  // At 0.5 deg the transonic flow is not quite linear: the check says how far. Measured with the
+  // defaults on this mesh (bench_rom_study --mesh coarse): Cl 0.52 %, Cm 2.63 %, Ch 0.57 %; at 0.1 deg
+  // all below 0.5 %. The band is the check's purpose (a model within a few per cent), not a fit.
   for (int i = 0; i < 3; ++i) {
     EXPECT_GE(m.validation_error(i), 0.0);
     EXPECT_LT(m.validation_error(i), 0.05) << "load " << i;
   }
-}
-
-// First harmonic (against sin) of the last cycle of a forced run's column.
-std::complex<double> first_harmonic(const TimeHistory& h, const std::vector<double>& y) {
-  double a = 0.0, b = 0.0;
-  int n = 0;
-  for (std::size_t i = 1; i < h.tbar.size(); ++i) {
-    if (h.tbar[i] <= h.tbar.back() - 1.0 + 1e-9) continue;
-    a += y[i] * std::sin(2.0 * pi * h.tbar[i]);
-    b += y[i] * std::cos(2.0 * pi * h.tbar[i]);
-    ++n;
-  }
-  return {2.0 * a / n, 2.0 * b / n};  // y = A sin + B cos has the response A + i B to sin
 }
 
 TEST_F(AeroRomCoarse, ForcedPitchAndFlapHarmonicsAgreeWithFullEuler) {
@@ -86,7 +75,7 @@ TEST_F(AeroRomCoarse, ForcedPitchAndFlapHarmonicsAgreeWithFullEuler) {
       const Eigen::Matrix3cd H = rom::frequency_response(*rom_->model, 2.0 * k * base.flow.mach);
       const std::vector<double>* loads[3] = {&r.history->cl, &r.history->cm, &r.history->ch};
       for (int y = 0; y < 3; ++y) {
-        const std::complex<double> euler = first_harmonic(*r.history, *loads[y]) / (0.1 * deg_to_rad);
+        const std::complex<double> euler = analysis::first_harmonic(r.history->tbar, *loads[y]) / (0.1 * deg_to_rad);
         const std::complex<double> model = H(y, input);
         EXPECT_NEAR(std::abs(model) / std::abs(euler), 1.0, 0.03) << "k " << k << " input " << input << " load " << y;
         EXPECT_NEAR(std::remainder((std::arg(model) - std::arg(euler)) * rad_to_deg, 360.0), 0.0, 3.0)
