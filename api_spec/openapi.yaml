@@ -1849,6 +1849,32 @@ components:
                 - w
               default: w
               x-unit: ""
+            subiteration_multigrid_levels:
+              description: "Dual time: grid levels of the pseudo-time multigrid cycles of a step that starts from the
+                extrapolation (numerics.subiteration_start), the fine mesh included, at most
+                numerics.multigrid_levels (1: the fine level alone, with the multigrid's Courant number and
+                smoother); a step from U_n cycles on numerics.multigrid_levels. 0: automatic, 2. The
+                physical-time term damps the smooth errors the coarsest levels are for, and the extrapolated
+                start has few of them: on the paper mesh 2 levels take as many cycles per step as 4, each
+                cheaper; from U_n, 2 levels stop with smooth errors the residual does not show
+                (docs/engine.md, The start and the levels of the dual-time cycles). Unit: levels."
+              type: integer
+              minimum: 0
+              maximum: 5
+              default: 0
+              x-unit: levels
+            subiteration_start:
+              description: "Dual time: the first iterate of each step, previous (the last level U_n) or extrapolated (2 U_n
+                - U_n-1; a step where that is the worse start, its residual above U_n's, and a step after one
+                that stopped at numerics.subiterations short of its drop start from U_n). The drop of
+                numerics.subiteration_drop_orders is measured from the residual of U_n either way, so both
+                stop at the same residual."
+              type: string
+              enum:
+                - previous
+                - extrapolated
+              default: extrapolated
+              x-unit: ""
             threads:
               description: "Threads of one Euler run: the residual, smoothing and updates split over grid rows, and the
                 reduced-order identification's pulse runs side by side. 0: automatic: grid loops on 1 thread

@@ -4,6 +4,9 @@
 // Usage: bench_multigrid_study [--mesh coarse|paper|fine|NIxNJ] [--mach M] [--alpha DEG]
 //          [--levels L] [--cycle v|w] [--cfl C] [--cfl-coarse C] [--k2-coarse K] [--correction E]
 //          [--orders N] [--max N] [--farfield R] [--history]
+//          [--ct5 STEPS [--cycles N] [--inner-drop D] [--inner-max N] [--dual-levels L] [--extrapolate]]
+// --ct5: then AGARD CT5 in dual time, STEPS per cycle; --dual-levels: the levels of its cycles
+// (MultigridOptions::dual_time_levels, 0: --levels); --extrapolate: each step from 2 U_n - U_n-1.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -69,6 +72,10 @@ int main(int argc, char** argv) {
       ramp = std::atoi(next());
     else if (a == "--eps")
       o.smoothing_epsilon = o.multigrid.smoothing_epsilon = std::atof(next());
+    else if (a == "--dual-levels")
+      o.multigrid.dual_time_levels = std::atoi(next());
+    else if (a == "--extrapolate")
+      o.dual_time_extrapolate = true;
     else if (a == "--paper-smoother")
       o.multigrid.hybrid_smoother = false;
     else {

@@ -24,10 +24,11 @@ enum class CaseKind {
   aero_rom
 };
 enum class AeroModel { euler, theodorsen, euler_rom };
-enum class TimeScheme { explicit_rk, dual_time };   // words: "explicit", "dual_time"
-enum class FlapCondition { free, locked };          // structure.flap
-enum class ActuatorDrive { angle, spring };         // actuator.drive
-enum class EstimatorInput { command, flap_angle };  // controller.estimator_input
+enum class TimeScheme { explicit_rk, dual_time };         // words: "explicit", "dual_time"
+enum class FlapCondition { free, locked };                // structure.flap
+enum class ActuatorDrive { angle, spring };               // actuator.drive
+enum class EstimatorInput { command, flap_angle };        // controller.estimator_input
+enum class SubiterationStart { previous, extrapolated };  // numerics.subiteration_start
 
 struct AirfoilSpec {
   std::string name = "NACA0012";  // NACA 4-digit ("NACA0012", "NACA2412") or "NACA64A006", "NACA64A010"
@@ -61,6 +62,8 @@ struct NumericsSpec {
       2.0;  // dual time: iterate until the residual fell this much (0: always `subiterations`)
   int multigrid_levels = 4;  // grid levels of the steady and pseudo-time iterations (1: single grid)
   flow::MultigridCycle multigrid_cycle = flow::MultigridCycle::w;
+  int subiteration_multigrid_levels = 0;  // dual time: levels of the cycles from the extrapolation (0: 2)
+  SubiterationStart subiteration_start = SubiterationStart::extrapolated;  // dual time: first iterate
   int threads = 0;  // threads of one run (0: what the runner gives, 1: serial); never changes the result
 };
 

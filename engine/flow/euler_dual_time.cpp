@@ -4,10 +4,15 @@
 //   U(k) = U(0) - a dtau* / V [R(U(k-1)) + (3/2 V U(0) - 2 V_n U_n + 1/2 V_n-1 U_n-1) / dt],
 //   dtau* = dtau / (1 + 3/2 a dtau / dt).
 // Face sweeps: 3/2 s(n -> n+1) - 1/2 s(n-1 -> n), each exact, so the BDF2 GCL holds. The
-// iterations start from U_n (SolverOptions::dual_time_extrapolate: from 2 U_n - U_n-1).
+// iterations start from U_n, or (SolverOptions::dual_time_extrapolate, unless the last step stopped
+// short of its drop) from 2 U_n - U_n-1; either way the drop is measured from the left-hand side at
+// U_n on the step's first mesh, so both stop at the same residual and the better start needs fewer
+// iterations to reach it. The multigrid cycles of a step from the extrapolation use
+// MultigridOptions::dual_time_levels levels, those of a step from U_n every level.
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "engine/core/errors.hpp"
 #include "engine/flow/euler_solver.hpp"
@@ -17,7 +22,9 @@ namespace flutterlab::flow {
 InnerConvergence EulerSolver::step_dual_time(double dt, const InnerIterations& inner,
                                              const SubiterationCallback& on_sub) {
   DualTimeLevel level;
-  const InnerConvergence convergence = dual_time_subiterations(dt, inner, on_sub, level);
+  const InnerConvergence convergence =
+      dual_time_subiterations(dt, inner, on_sub, level, previous_step_reached_);
+  previous_step_reached_ = convergence.reached;
   x_prev_ = std::move(level.x_n);
   V_prev_ = std::move(level.V_n);
   U_prev_ = std::move(level.U_n);
@@ -35,7 +42,7 @@ SectionLoads EulerSolver::trial_subiteration(double dt, const SectionPose& pose)
   const std::vector<Conserved> U_saved = U_;
   DualTimeLevel level;
   dual_time_subiterations(
-      dt, InnerIterations{1, 0.0}, [&](const SubiterationInfo&) { return pose; }, level);
+      dt, InnerIterations{1, 0.0}, [&](const SubiterationInfo&) { return pose; }, level, false);
   const SectionLoads loads = loads_of(U_, level.x_new, level.pose);
   U_ = U_saved;
   return loads;
@@ -43,7 +50,7 @@ SectionLoads EulerSolver::trial_subiteration(double dt, const SectionPose& pose)
 
 InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIterations& inner,
                                                       const SubiterationCallback& on_sub,
-                                                      DualTimeLevel& level) {
+                                                      DualTimeLevel& level, bool predict) {
   const std::size_t nn = U_.size();
   const bool bdf2 = have_previous_;
   const double c_new = bdf2 ? 1.5 : 1.0, c_n = bdf2 ? -2.0 : -1.0, c_prev = bdf2 ? 0.5 : 0.0;
@@ -62,9 +69,12 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
   });
   mesh::FaceGeometry sweep_prev;
   if (bdf2) sweep_prev = mesh::compute_face_motion(mesh_, topo_, x_prev_, x_n, dt);
-  if (!coarse_.empty()) coarse_.begin_step(bdf2 ? &x_prev_ : nullptr, x_n, dt, c_new, c_prev);
-  // Optionally start the pseudo-time iterations from the linear extrapolation of the last two levels.
-  if (bdf2 && options_.dual_time_extrapolate)
+  const bool multigrid = !coarse_.empty();
+  if (multigrid) coarse_.begin_step(bdf2 ? &x_prev_ : nullptr, x_n, dt, c_new, c_prev);
+  // Start the pseudo-time iterations from the linear extrapolation of the last two levels (after a
+  // step at its cap short of the drop, U_n may be poor, and its extrapolation worse).
+  bool extrapolate = bdf2 && predict && options_.dual_time_extrapolate;
+  if (extrapolate)
     for (std::size_t n = 0; n < nn; ++n)
       for (int q = 0; q < 4; ++q) U_[n][q] = 2.0 * U_n[n][q] - U_prev_[n][q];
 
@@ -91,20 +101,33 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
     pose = next;
     if (!have_geometry || moved) {
       x_new = deformer_.positions(pose);
-      mesh::MovingFaces faces =
-          mesh::compute_moving_faces(mesh_, topo_, x_n, x_new, dt, mesh::NormalsAt::end);
-      V_new = std::move(faces.areas);
-      g = std::move(faces.faces);
+      // Into the scratch, then swapped in: the two sets of arrays take turns, nothing is allocated.
+      mesh::compute_moving_faces(mesh_, topo_, x_n, x_new, dt, mesh::NormalsAt::end, moving_);
+      std::swap(V_new, moving_.areas);
+      std::swap(g, moving_.faces);
       mesh::combine_bdf_sweeps(g, bdf2 ? &sweep_prev : nullptr, c_new, c_prev);
-      if (!coarse_.empty()) coarse_.move_to(x_new);
+      if (multigrid) coarse_.move_to(x_new);
       have_geometry = true;
     }
-    const double rms = pseudo_time_step(U_, fine, scratch_);
-    if (!coarse_.empty()) {
-      pseudo_time_residual(U_, fine, res_, L_);
-      coarse_.correct(L_, U_, fine.time);
+    if (s == 0 && extrapolate) {  // the reference of the drop: the residual of U_n
+      pseudo_time_residual(U_n, fine, res_, L_);
+      first = rms_density(L_, V_new);
     }
-    if (s == 0) first = rms;
+    const double rms = pseudo_time_step(U_, fine, scratch_);
+    if (s == 0 && extrapolate && !(rms <= first)) {
+      // The extrapolation is a worse start than U_n (a violent motion, or an error that alternates
+      // from step to step, which it would amplify): this step starts again from U_n.
+      U_ = U_n;
+      extrapolate = false;
+      out.iterations = 1;
+      continue;
+    }
+    if (multigrid) {
+      pseudo_time_residual(U_, fine, res_, L_);
+      // From the extrapolated start, the levels of MultigridOptions::dual_time_levels; from U_n, all.
+      coarse_.correct(L_, U_, fine.time, extrapolate ? coarse_.extrapolated_step_size() : coarse_.size());
+    }
+    if (s == 0 && !extrapolate) first = rms;
     out.iterations = s + 1;
     out.drop_orders = first > 0.0 && rms > 0.0 ? std::log10(first / rms) : 0.0;
     if (inner.drop_orders > 0.0 && s > 0 && out.drop_orders >= inner.drop_orders) break;
@@ -112,6 +135,7 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
     if (at_floor) break;
   }
   out.first_residual = first;
+  out.extrapolated_start = extrapolate;
   out.reached = !(inner.drop_orders > 0.0) || out.drop_orders >= inner.drop_orders || at_floor;
   level.x_new = std::move(x_new);
   level.V_new = std::move(V_new);

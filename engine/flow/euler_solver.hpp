@@ -63,8 +63,9 @@ struct SolverOptions {
   // Steady iterations: far-field state with the point vortex of the current lift (Thomas & Salas).
   // Unsteady steps keep the far-field state of the last steady iteration (the mean flow's).
   bool farfield_vortex = true;
-  // Dual time: start the subiterations from 2 U_n - U_n-1 instead of U_n; off by default (why:
-  // docs/engine.md, "Multigrid and dual-time convergence").
+  // Dual time: start the subiterations from 2 U_n - U_n-1 instead of U_n (the drop still measured
+  // from U_n's residual; euler_dual_time.cpp). Off here; the case's numerics.subiteration_start
+  // (default extrapolated) sets it (docs/engine.md, "Multigrid and dual-time convergence").
   bool dual_time_extrapolate = false;
   // Steady iterations and the pseudo-time iterations of dual time: FAS multigrid (multigrid.hpp;
   // levels 1 = single grid).
@@ -124,7 +125,8 @@ struct InnerConvergence {
   double drop_orders =
       0.0;  // log10(first / last) of the RMS density residual (last: at the last iteration's start)
   bool reached = false;  // drop_orders >= the target or the residual at the floor (always true without one)
-  double first_residual = 0.0;  // RMS density residual at the first iteration's start
+  double first_residual = 0.0;      // RMS density residual at the first iteration's start (of U_n)
+  bool extrapolated_start = false;  // the iterations started from 2 U_n - U_n-1 (and kept it)
 };
 
 /// A flow to start from: the state, the pose it is on and the far-field states of its steady
@@ -211,9 +213,11 @@ class EulerSolver {
     SectionPose pose;
   };
   /// The sub-iterations of a dual-time step on U_ (the rest of the state unchanged); `level` gets
-  /// the old level and the new mesh.
+  /// the old level and the new mesh. `predict`: start from the extrapolation 2 U_n - U_n-1 when
+  /// SolverOptions::dual_time_extrapolate asks for it.
   InnerConvergence dual_time_subiterations(double dt, const InnerIterations& inner,
-                                           const SubiterationCallback& on_sub, DualTimeLevel& level);
+                                           const SubiterationCallback& on_sub, DualTimeLevel& level,
+                                           bool predict);
   SectionLoads loads_of(const std::vector<Conserved>& U, const std::vector<Vec2>& x,
                         const SectionPose& pose) const;
   void update_farfield_vortex();
@@ -237,6 +241,9 @@ class EulerSolver {
   std::vector<Conserved> U_;
   // Dual time: the previous level.
   bool have_previous_ = false;
+  bool previous_step_reached_ = true;
+  mesh::MovingFaces moving_;  // dual time: the faces and areas of the last mesh position but one (reused)  //
+                              // the last dual-time step's inner iterations reached their target
   std::vector<Vec2> x_prev_;
   std::vector<double> V_prev_;
   std::vector<Conserved> U_prev_;

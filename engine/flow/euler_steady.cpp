@@ -28,7 +28,7 @@ double EulerSolver::steady_iteration() {
   const double rms = pseudo_time_step(U_, fine, scratch_);
   if (!coarse_.empty()) {
     pseudo_time_residual(U_, fine, res_, L_);
-    coarse_.correct(L_, U_, {});
+    coarse_.correct(L_, U_, {}, coarse_.size());
   }
   return rms;
 }

@@ -3,6 +3,7 @@
 // themselves are built in multigrid_levels.cpp.
 #include "engine/flow/multigrid.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace flutterlab::flow {
@@ -20,8 +21,14 @@ PseudoTimeProblem CoarseLevels::problem(Level& c, const PhysicalTimeTerm& time) 
 }
 
 void CoarseLevels::correct(const std::vector<Conserved>& L_fine, std::vector<Conserved>& U_fine,
-                           const PhysicalTimeTerm& time) {
-  if (!levels_.empty()) cycle(0, L_fine, U_fine, time);
+                           const PhysicalTimeTerm& time, std::size_t depth) {
+  depth = std::min(depth, levels_.size());
+  if (depth > 0) cycle(0, depth, L_fine, U_fine, time);
+}
+
+std::size_t CoarseLevels::extrapolated_step_size() const {
+  if (options_.dual_time_levels <= 0) return levels_.size();
+  return std::min(levels_.size(), static_cast<std::size_t>(options_.dual_time_levels - 1));
 }
 
 namespace {
@@ -37,7 +44,7 @@ void for_nodes(ParallelRows* parallel, int ni, int nj, F&& f) {
 
 // Each loop below is node by node (the restriction gathers, in the finer nodes' order, what the
 // serial code scattered), so it splits over rows with the serial bits.
-void CoarseLevels::cycle(std::size_t l, const std::vector<Conserved>& L_finer,
+void CoarseLevels::cycle(std::size_t l, std::size_t depth, const std::vector<Conserved>& L_finer,
                          std::vector<Conserved>& U_finer, const PhysicalTimeTerm& time) {
   Level& c = *levels_[l];
   const std::size_t nc = c.node_of_finer.size();
@@ -71,9 +78,9 @@ void CoarseLevels::cycle(std::size_t l, const std::vector<Conserved>& L_finer,
   const int visits = options_.cycle == MultigridCycle::w ? 2 : 1;
   for (int v = 0; v < visits; ++v) {
     pseudo_time_step(c.U, p, c.scratch);
-    if (l + 1 < levels_.size()) {
+    if (l + 1 < depth) {
       pseudo_time_residual(c.U, p, c.scratch.res, c.L);
-      cycle(l + 1, c.L, c.U, time);
+      cycle(l + 1, depth, c.L, c.U, time);
     }
   }
   // The correction, interpolated to the finer level, smoothed there and added.

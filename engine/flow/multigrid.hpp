@@ -42,6 +42,9 @@ class CoarseLevels {
   CoarseLevels& operator=(const CoarseLevels&) = delete;
 
   std::size_t size() const { return levels_.size(); }
+  /// The coarse levels of a dual-time step from the extrapolated start: options.dual_time_levels - 1
+  /// (0: every one), at most size().
+  std::size_t extrapolated_step_size() const;
   bool empty() const { return levels_.empty(); }
   int nodes_around(std::size_t l) const { return levels_[l]->mesh.ni(); }
   int rings(std::size_t l) const { return levels_[l]->mesh.nj(); }
@@ -61,9 +64,10 @@ class CoarseLevels {
   void set_farfield_states(const std::vector<Conserved>& fine_states);
 
   /// The coarse-grid correction of the fine solution U_fine, given the fine level's left-hand
-  /// side L_fine(U_fine) (pseudo_time_residual) and the physical-time term (steady: none).
+  /// side L_fine(U_fine) (pseudo_time_residual) and the physical-time term (steady: none), on the
+  /// first `depth` coarse levels (at most size()).
   void correct(const std::vector<Conserved>& L_fine, std::vector<Conserved>& U_fine,
-               const PhysicalTimeTerm& time);
+               const PhysicalTimeTerm& time, std::size_t depth);
 
  private:
   struct Transfer {
@@ -87,12 +91,13 @@ class CoarseLevels {
     std::vector<Vec2> x, x_n;  // positions (dual time: at the new level), at the old level
     std::vector<double> V;
     mesh::FaceGeometry g, sweep_prev;  // faces; the sweeps of the step before (BDF2)
+    mesh::MovingFaces moving;          // dual time: the arrays g and V had before the last move
     bool bdf2 = false;
     std::vector<Conserved> U, U_start, P, L, correction;
     PseudoTimeScratch scratch;
   };
-  void cycle(std::size_t l, const std::vector<Conserved>& L_finer, std::vector<Conserved>& U_finer,
-             const PhysicalTimeTerm& time);
+  void cycle(std::size_t l, std::size_t depth, const std::vector<Conserved>& L_finer,
+             std::vector<Conserved>& U_finer, const PhysicalTimeTerm& time);
   PseudoTimeProblem problem(Level& c, const PhysicalTimeTerm& time) const;
 
   MultigridOptions options_;

@@ -16,6 +16,12 @@ inline constexpr double default_cfl_single_grid = 6.0;
 
 struct MultigridOptions {
   int levels = 1;  // grid levels, the fine one included (1: single grid)
+  // Grid levels of the pseudo-time cycles of a dual-time step that starts from the extrapolation
+  // 2 U_n - U_n-1, the fine one included, at most `levels` (0: `levels`); a step from U_n cycles on
+  // `levels`. In dual time the physical-time term damps the smooth errors the coarsest levels are
+  // for, and the extrapolated start has little of them (docs/engine.md, "Multigrid and dual-time
+  // convergence").
+  int dual_time_levels = 0;
   MultigridCycle cycle = MultigridCycle::w;
   double cfl_coarse = 12.0;           // Courant number on the coarse levels (with residual smoothing)
   double k2_coarse = 0.25;            // constant 2nd-difference dissipation coefficient of the coarse levels

@@ -1,6 +1,9 @@
 #include "engine/flow/residual_smoothing.hpp"
 
 #include <algorithm>
+#include <cstring>
+
+#include "engine/core/vector_clones.hpp"
 
 namespace flutterlab::flow {
 
@@ -59,27 +62,76 @@ void ResidualSmoothing::apply(std::vector<Conserved>& R, ParallelRows* parallel)
   for_rows(parallel, ni_, nj_, [&](int, int i0, int i1) { outwards(r, i0, i1); });
 }
 
+namespace {
+// Four doubles as one value (GCC's vector extension: one AVX2 operation, or two SSE2 ones, per
+// arithmetic operator, element by element with IEEE arithmetic, so the bits are the scalar code's).
+typedef double Double4 __attribute__((vector_size(32)));
+inline Double4 load4(const double* a) {
+  Double4 v;
+  std::memcpy(&v, a, sizeof v);
+  return v;
+}
+inline void store4(double* a, Double4 v) { std::memcpy(a, &v, sizeof v); }
+
+// The cyclic sweeps of `Rings` rings at once (the rings y[0..Rings)): each ring's recurrence
+// carries its last element in registers, four components wide.
+template <int Rings>
+FLUTTERLAB_VECTOR_CLONES void around_rings(Conserved* const* y, int ni, double e, double gamma,
+                                           double sm_factor, const double* p, const double* c,
+                                           const double* z) {
+  Double4 carry[Rings];
+  for (int r = 0; r < Rings; ++r) {
+    carry[r] = load4(y[r][0].data()) * p[0];
+    store4(y[r][0].data(), carry[r]);
+  }
+  for (int k = 1; k < ni; ++k)
+    for (int r = 0; r < Rings; ++r) {
+      carry[r] = (load4(y[r][k].data()) + e * carry[r]) * p[k];
+      store4(y[r][k].data(), carry[r]);
+    }
+  for (int k = ni - 2; k >= 0; --k)
+    for (int r = 0; r < Rings; ++r) {
+      carry[r] = load4(y[r][k].data()) - c[k] * carry[r];
+      store4(y[r][k].data(), carry[r]);
+    }
+  for (int r = 0; r < Rings; ++r) {
+    const Double4 f = (load4(y[r][0].data()) - e / gamma * load4(y[r][ni - 1].data())) / sm_factor;
+    for (int k = 0; k < ni; ++k) store4(y[r][k].data(), load4(y[r][k].data()) - f * z[k]);
+  }
+}
+}  // namespace
+
 // Around, each ring j: the cyclic system by Thomas plus the Sherman-Morrison correction, all four
-// components at once.
+// components at once. The sweeps are recurrences along the ring, so four rings go through each
+// sweep together: their chains are independent and overlap in the processor, and every element
+// gets the same operations in the same order as a ring alone (the bits do not change).
 void ResidualSmoothing::around(Conserved* R, int j0, int j1) const {
   const double e = eps_;
   const double gamma = -(1.0 + 2.0 * e);
-  for (int j = j0; j < j1; ++j) {
-    Conserved* y = R + static_cast<std::size_t>(j) * ni_;
-    for (int q = 0; q < 4; ++q) y[0][q] *= pi_[0];
-    for (int k = 1; k < ni_; ++k)
-      for (int q = 0; q < 4; ++q) y[k][q] = (y[k][q] + e * y[k - 1][q]) * pi_[k];
-    for (int k = ni_ - 2; k >= 0; --k)
-      for (int q = 0; q < 4; ++q) y[k][q] -= ci_[k] * y[k + 1][q];
-    for (int q = 0; q < 4; ++q) {
-      const double f = (y[0][q] - e / gamma * y[ni_ - 1][q]) / sm_factor_;
-      for (int k = 0; k < ni_; ++k) y[k][q] -= f * zi_[k];
+  for (int jb = j0; jb < j1; jb += 4) {
+    const int nr = std::min(4, j1 - jb);
+    Conserved* y[4];
+    for (int r = 0; r < nr; ++r) y[r] = R + static_cast<std::size_t>(jb + r) * ni_;
+    const double *p = pi_.data(), *c = ci_.data(), *z = zi_.data();
+    switch (nr) {
+      case 4:
+        around_rings<4>(y, ni_, e, gamma, sm_factor_, p, c, z);
+        break;
+      case 3:
+        around_rings<3>(y, ni_, e, gamma, sm_factor_, p, c, z);
+        break;
+      case 2:
+        around_rings<2>(y, ni_, e, gamma, sm_factor_, p, c, z);
+        break;
+      default:
+        around_rings<1>(y, ni_, e, gamma, sm_factor_, p, c, z);
+        break;
     }
   }
 }
 
 // Outwards: the rays i0 .. i1 - 1 at once, ring by ring (rows are contiguous).
-void ResidualSmoothing::outwards(Conserved* R, int i0, int i1) const {
+FLUTTERLAB_VECTOR_CLONES void ResidualSmoothing::outwards(Conserved* R, int i0, int i1) const {
   const double e = eps_;
   auto row = [&](int j) { return R + static_cast<std::size_t>(j) * ni_; };
   for (int i = i0; i < i1; ++i)

@@ -24,9 +24,9 @@ namespace {
 inline Vec2 right_normal(const Vec2& d) { return {d.y(), -d.x()}; }
 
 // Cell centroids (mean of the four nodes) of cell (i, j) = nodes (i..i+1, j..j+1), at c[j * ni + i].
-std::vector<Vec2> cell_centroids(const OMesh& m, const std::vector<Vec2>& x) {
+void cell_centroids(const OMesh& m, const std::vector<Vec2>& x, std::vector<Vec2>& c) {
   const int ni = m.ni(), nj = m.nj();
-  std::vector<Vec2> c(static_cast<std::size_t>(ni) * (nj - 1));
+  c.resize(static_cast<std::size_t>(ni) * (nj - 1));
   for (int j = 0; j + 1 < nj; ++j) {
     const Vec2* row = x.data() + static_cast<std::size_t>(j) * ni;
     const Vec2* up = row + ni;
@@ -35,20 +35,21 @@ std::vector<Vec2> cell_centroids(const OMesh& m, const std::vector<Vec2>& x) {
       c[j * ni + i] = 0.25 * (row[i] + row[k] + up[k] + up[i]);
     }
   }
-  return c;
 }
 
 // Walks every face segment of the dual mesh once, at two sets of node positions x0 and x1 (the same
 // vector for one), and hands it to `visit(kind, index, P0, Q0, P1, Q1)` with P -> Q oriented so
-// that right_normal(Q - P) points from a to b (edges) or out of the fluid (boundaries).
+// that right_normal(Q - P) points from a to b (edges) or out of the fluid (boundaries). `scratch`
+// holds the cell centroids (kept by the caller, so a repeated walk allocates nothing).
 template <class Visit>
 void for_each_face_segment(const OMesh& m, const std::vector<Vec2>& x0, const std::vector<Vec2>& x1,
-                           Visit&& visit) {
+                           FaceScratch& scratch, Visit&& visit) {
   const int ni = m.ni(), nj = m.nj();
   const bool same = &x0 == &x1;
-  const std::vector<Vec2> c1 = cell_centroids(m, x1);
-  const std::vector<Vec2> c0 = same ? std::vector<Vec2>() : cell_centroids(m, x0);
-  const std::vector<Vec2>& cc0 = same ? c1 : c0;
+  cell_centroids(m, x1, scratch.centroids1);
+  if (!same) cell_centroids(m, x0, scratch.centroids0);
+  const std::vector<Vec2>& c1 = scratch.centroids1;
+  const std::vector<Vec2>& cc0 = same ? c1 : scratch.centroids0;
   auto cell = [&](int i, int j) { return static_cast<std::size_t>(j) * ni + (i < 0 ? i + ni : i); };
   auto mid = [](const std::vector<Vec2>& x, Index a, Index b) { return Vec2(0.5 * (x[a] + x[b])); };
   // i edges: path from the inner cell (j-1) through the midpoint to the outer cell (j).
@@ -84,22 +85,23 @@ void for_each_face_segment(const OMesh& m, const std::vector<Vec2>& x0, const st
   }
 }
 
-FaceGeometry empty_geometry(const OMesh& m, const EdgeTopology& t) {
-  FaceGeometry g;
+// Every normal and sweep zero (the vectors keep their storage).
+void clear_geometry(const OMesh& m, const EdgeTopology& t, FaceGeometry& g) {
   g.edge_normal.assign(t.n_edges(), Vec2(0, 0));
   g.edge_sweep.assign(t.n_edges(), 0.0);
   g.wall_normal.assign(m.ni(), Vec2(0, 0));
   g.wall_sweep.assign(m.ni(), 0.0);
   g.far_normal.assign(m.ni(), Vec2(0, 0));
   g.far_sweep.assign(m.ni(), 0.0);
-  return g;
 }
 
 }  // namespace
 
 FaceGeometry compute_face_geometry(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x) {
-  FaceGeometry g = empty_geometry(m, t);
-  for_each_face_segment(m, x, x,
+  FaceGeometry g;
+  clear_geometry(m, t, g);
+  FaceScratch scratch;
+  for_each_face_segment(m, x, x, scratch,
                         [&](int kind, int k, const Vec2&, const Vec2&, const Vec2& p, const Vec2& q) {
                           const Vec2 n = right_normal(q - p);
                           (kind == 0 ? g.edge_normal : kind == 1 ? g.wall_normal : g.far_normal)[k] += n;
@@ -107,39 +109,45 @@ FaceGeometry compute_face_geometry(const OMesh& m, const EdgeTopology& t, const 
   return g;
 }
 
-MovingFaces compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x0,
-                                 const std::vector<Vec2>& x1, double dt, NormalsAt normals_at) {
-  MovingFaces out;
+void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x0,
+                          const std::vector<Vec2>& x1, double dt, NormalsAt normals_at, MovingFaces& out) {
   FaceGeometry& g = out.faces;
-  g = empty_geometry(m, t);
+  clear_geometry(m, t, g);
   out.areas.assign(x1.size(), 0.0);
   std::vector<double>& area = out.areas;
   const int nj = m.nj();
   const double inv_dt = 1.0 / dt;
   const bool at_end = normals_at == NormalsAt::end;
-  for_each_face_segment(
-      m, x0, x1, [&](int kind, int k, const Vec2& p0, const Vec2& q0, const Vec2& p1, const Vec2& q1) {
-        const Vec2 n_mid = right_normal(0.5 * ((q0 + q1) - (p0 + p1)));
-        const Vec2 n1 = right_normal(q1 - p1);
-        const Vec2 n = at_end ? n1 : n_mid;
-        const double s = 0.5 * ((p1 - p0) + (q1 - q0)).dot(n_mid) * inv_dt;
-        const double f =
-            0.25 * (p1 + q1).dot(n1);  // area of a polygon: 1/2 sum of side midpoint . side normal
-        if (kind == 0) {
-          g.edge_normal[k] += n;
-          g.edge_sweep[k] += s;
-          area[t.a[k]] += f;  // outward for a
-          area[t.b[k]] -= f;
-        } else if (kind == 1) {
-          g.wall_normal[k] += n;
-          g.wall_sweep[k] += s;
-          area[m.node(k, 0)] += f;
-        } else {
-          g.far_normal[k] += n;
-          g.far_sweep[k] += s;
-          area[m.node(k, nj - 1)] += f;
-        }
-      });
+  for_each_face_segment(m, x0, x1, out.scratch,
+                        [&](int kind, int k, const Vec2& p0, const Vec2& q0, const Vec2& p1, const Vec2& q1) {
+                          const Vec2 n_mid = right_normal(0.5 * ((q0 + q1) - (p0 + p1)));
+                          const Vec2 n1 = right_normal(q1 - p1);
+                          const Vec2 n = at_end ? n1 : n_mid;
+                          const double s = 0.5 * ((p1 - p0) + (q1 - q0)).dot(n_mid) * inv_dt;
+                          const double f =
+                              0.25 *
+                              (p1 + q1).dot(n1);  // area of a polygon: 1/2 sum of side midpoint . side normal
+                          if (kind == 0) {
+                            g.edge_normal[k] += n;
+                            g.edge_sweep[k] += s;
+                            area[t.a[k]] += f;  // outward for a
+                            area[t.b[k]] -= f;
+                          } else if (kind == 1) {
+                            g.wall_normal[k] += n;
+                            g.wall_sweep[k] += s;
+                            area[m.node(k, 0)] += f;
+                          } else {
+                            g.far_normal[k] += n;
+                            g.far_sweep[k] += s;
+                            area[m.node(k, nj - 1)] += f;
+                          }
+                        });
+}
+
+MovingFaces compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x0,
+                                 const std::vector<Vec2>& x1, double dt, NormalsAt normals_at) {
+  MovingFaces out;
+  compute_moving_faces(m, t, x0, x1, dt, normals_at, out);
   return out;
 }
 
@@ -151,7 +159,8 @@ FaceGeometry compute_face_motion(const OMesh& m, const EdgeTopology& t, const st
 std::vector<double> compute_dual_areas(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x) {
   std::vector<double> area(x.size(), 0.0);
   const int nj = m.nj();
-  for_each_face_segment(m, x, x,
+  FaceScratch scratch;
+  for_each_face_segment(m, x, x, scratch,
                         [&](int kind, int k, const Vec2&, const Vec2&, const Vec2& p, const Vec2& q) {
                           const double f = 0.25 * (p + q).dot(right_normal(q - p));
                           if (kind == 0) {

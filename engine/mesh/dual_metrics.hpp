@@ -48,12 +48,20 @@ FaceGeometry compute_face_motion(const OMesh& mesh, const EdgeTopology& topo, co
 /// the normals at (x0 + x1) / 2 (NormalsAt::midpoint: the explicit stages') or at x1 (NormalsAt::end:
 /// the dual-time level's), and the dual areas at x1. One pass over the faces.
 enum class NormalsAt { midpoint, end };
+/// The cell centroids a walk over the faces computes (kept between calls: no allocation).
+struct FaceScratch {
+  std::vector<Vec2> centroids0, centroids1;
+};
 struct MovingFaces {
   FaceGeometry faces;
   std::vector<double> areas;  // at x1
+  FaceScratch scratch;
 };
 MovingFaces compute_moving_faces(const OMesh& mesh, const EdgeTopology& topo, const std::vector<Vec2>& x0,
                                  const std::vector<Vec2>& x1, double dt, NormalsAt normals_at);
+/// The same into `out`, reusing its storage (the dual-time sub-iterations move the mesh each time).
+void compute_moving_faces(const OMesh& mesh, const EdgeTopology& topo, const std::vector<Vec2>& x0,
+                          const std::vector<Vec2>& x1, double dt, NormalsAt normals_at, MovingFaces& out);
 /// The BDF sweeps of a dual-time step, in place: s = c_new s(n -> n+1) - c_prev s(n-1 -> n) for
 /// every face (`previous` null: BDF1, s = c_new s(n -> n+1)); the GCL of BDF2 holds with these.
 void combine_bdf_sweeps(FaceGeometry& faces, const FaceGeometry* previous, double c_new, double c_prev);

@@ -127,7 +127,8 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
   r.start_residual_drop_orders = start.residual_drop_orders;
   inner.record(r.inner, r.notes);
   r.notes.push_back("forced runs: history tbar is time in cycles of the motion; cm is about the pitch axis");
-  if (!start.converged) r.notes.push_back("the steady start did not reach its residual drop");
+  if (auto note = simulation::steady_shortfall_note(start, "the steady start's density residual"))
+    r.notes.push_back(*note + " (at most 6 for a start)");
   r.history = std::move(h);
   r.field = flow_field(solver, c.flow.mach);  // the flow at the end of the last cycle
   return r;

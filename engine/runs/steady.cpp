@@ -57,9 +57,7 @@ SteadyResult run_steady(const Case& c, const RunControl& control) {
   ct.views[0].y[0].log = true;
   r.tables.push_back(std::move(ct));
   r.field = flow_field(solver, c.flow.mach);
-  if (!s.converged)
-    r.notes.push_back("the density residual fell " + std::to_string(s.residual_drop_orders) + " orders in " +
-                      std::to_string(s.iterations) + " iterations, short of numerics.residual_drop_orders");
+  if (auto note = simulation::steady_shortfall_note(s, "the density residual")) r.notes.push_back(*note);
   if (std::isnan(shocks.upper) && std::isnan(shocks.lower) && c.flow.mach > 0.7)
     r.notes.push_back("no shock found on either surface");
   return r;

@@ -61,7 +61,8 @@
 
 namespace flutterlab::flow {
 struct FlowSnapshot;
-}
+struct SteadyResult;
+}  // namespace flutterlab::flow
 
 namespace flutterlab::simulation {
 
@@ -132,6 +133,7 @@ std::unique_ptr<AerodynamicModel> make_wind_off_model(const structure::SectionPa
 struct ObtainedRom;
 struct SteadyStartCache {
   std::shared_ptr<const flow::FlowSnapshot> flow;
+  std::shared_ptr<const flow::SteadyResult> flow_convergence;  // how far the steady solve of `flow` went
   std::shared_ptr<const ObtainedRom> rom;  // euler_rom: the family's reduced-order model (aero_rom_run.hpp)
 };
 

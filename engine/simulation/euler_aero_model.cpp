@@ -39,10 +39,14 @@ class EulerAeroModel final : public AerodynamicModel {
     const flow::FlowSnapshot* shared = start ? start->flow.get() : nullptr;
     if (shared && mesh::same_position(shared->pose, pose)) {
       solver_.restore(*shared);
+      if (start->flow_convergence) start_convergence_ = *start->flow_convergence;
       remember_start(pose);
     } else {
       solve_start(pose);
-      if (start) start->flow = std::make_shared<const flow::FlowSnapshot>(solver_.snapshot());
+      if (start) {
+        start->flow = std::make_shared<const flow::FlowSnapshot>(solver_.snapshot());
+        start->flow_convergence = std::make_shared<const flow::SteadyResult>(start_convergence_);
+      }
     }
   }
 
@@ -105,6 +109,8 @@ class EulerAeroModel final : public AerodynamicModel {
   structure::AeroCoefficients loads() const override { return loads_; }
   void record_convergence(ModelReport& report, std::vector<std::string>& notes) const override {
     tally_.record(report.inner, notes);
+    if (auto note = steady_shortfall_note(start_convergence_, "the steady start's density residual"))
+      notes.push_back(*note + " (at most 6 for a start): the motion starts from an unconverged flow");
   }
   bool shock_positions(double& upper, double& lower) const override {
     const flow::ShockPositions s = flow::find_shocks(solver_.surface(), mach_);
@@ -120,6 +126,11 @@ class EulerAeroModel final : public AerodynamicModel {
   std::optional<FlowField> flow_field() const override { return simulation::flow_field(solver_, mach_); }
 
  private:
+  static flow::SteadyResult converged_start() {
+    flow::SteadyResult s;
+    s.converged = true;
+    return s;
+  }
   static structure::AeroCoefficients coefficients(const flow::SectionLoads& l) {
     return {l.cl, l.cm_ea, l.ch};
   }
@@ -139,7 +150,7 @@ class EulerAeroModel final : public AerodynamicModel {
     solver_.set_uniform_flow();
     solver_.set_pose(pose);
     // The steady start is named as such and held at the run's beginning (its fraction is the run's 0).
-    solver_.solve_steady(steady_, control_.part(0.0, 0.0, "steady start", false));
+    start_convergence_ = solver_.solve_steady(steady_, control_.part(0.0, 0.0, "steady start", false));
     remember_start(pose);
   }
   void remember_start(const mesh::SectionPose& pose) {
@@ -245,6 +256,9 @@ class EulerAeroModel final : public AerodynamicModel {
   flow::SteadyControls steady_;
   mesh::SectionPose start_pose_;
   std::vector<flow::Conserved> start_flow_;
+  // Of the start's steady solve (initialize's, if it solved again); a start taken from elsewhere
+  // without one counts as converged.
+  flow::SteadyResult start_convergence_ = converged_start();
   double stable_dtau_ = 0.0;
 
   SectionState state_, previous_;

@@ -22,6 +22,11 @@ flow::SteadyControls euler_steady_controls(const Case& c, double max_drop_orders
   return s;
 }
 
+int dual_time_multigrid_levels(const NumericsSpec& n) {
+  return n.subiteration_multigrid_levels > 0 ? n.subiteration_multigrid_levels
+                                             : automatic_extrapolated_step_levels;
+}
+
 flow::SolverOptions euler_solver_options(const Case& c, double pitch_axis_x, const RunControl& control) {
   flow::SolverOptions o;
   o.freestream = {c.flow.mach, c.flow.alpha_deg * deg_to_rad};
@@ -33,8 +38,16 @@ flow::SolverOptions euler_solver_options(const Case& c, double pitch_axis_x, con
   o.multigrid.cycle = c.numerics.multigrid_cycle;
   o.pitch_axis_x = pitch_axis_x;
   o.hinge_x = hinge_x_over_c(c);
+  o.dual_time_extrapolate = c.numerics.subiteration_start == SubiterationStart::extrapolated;
+  o.multigrid.dual_time_levels = dual_time_multigrid_levels(c.numerics);
   o.parallel = c.numerics.threads == 1 ? nullptr : control.parallel;
   return o;
+}
+
+std::optional<std::string> steady_shortfall_note(const flow::SteadyResult& s, std::string_view what) {
+  if (s.converged) return std::nullopt;
+  return std::string(what) + " fell " + std::to_string(s.residual_drop_orders) + " orders in " +
+         std::to_string(s.iterations) + " iterations, short of numerics.residual_drop_orders";
 }
 
 flow::InnerIterations euler_inner_iterations(const Case& c) {

@@ -2,6 +2,9 @@
 // From the case document to the Euler engine's inputs (kinds steady, forced, and later response
 // with aero_model euler): mesh options, solver options, the airfoil.
 #include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
 
 #include "engine/case/case.hpp"
 #include "engine/core/progress.hpp"
@@ -27,6 +30,16 @@ inline ParallelRows* case_tasks(const Case& c, const RunControl& control) {
 /// drop capped at `max_drop_orders` (the starts of unsteady runs stop at 6 orders).
 flow::SteadyControls euler_steady_controls(const Case& c,
                                            double max_drop_orders = std::numeric_limits<double>::infinity());
+/// The multigrid levels of a dual-time step from the extrapolated start
+/// (flow::MultigridOptions::dual_time_levels) from numerics.subiteration_multigrid_levels;
+/// automatic (0): two (measured: docs/engine.md, "The start and the levels of the dual-time
+/// cycles"). A step from U_n cycles on numerics.multigrid_levels.
+inline constexpr int automatic_extrapolated_step_levels = 2;
+int dual_time_multigrid_levels(const NumericsSpec& numerics);
+/// The note of a steady solve that stopped at numerics.max_iterations short of its drop (`what`:
+/// "the density residual" for kind steady, "the steady start's density residual" for the start of
+/// an unsteady run); none when it converged.
+std::optional<std::string> steady_shortfall_note(const flow::SteadyResult& s, std::string_view what);
 /// Dual time's inner iterations: numerics.subiterations (the cap) and numerics.subiteration_drop_orders.
 flow::InnerIterations euler_inner_iterations(const Case& c);
 /// The hinge x / c of the case's flap, (1 + c_beta) / 2.

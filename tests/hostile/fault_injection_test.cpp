@@ -165,9 +165,12 @@ TEST(FaultInjection, ATruncatedOrDeletedResultIsNeverServedAndIsComputedAgain) {
     if (damage == "truncate") fs::resize_file(file, size / 2);
     if (damage == "delete") fs::remove(file);
     if (damage == "flip") {
+      // One byte changed (to another digit than the one there, so the file always changes).
       std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+      f.seekg(static_cast<std::streamoff>(size / 2));
+      const char was = static_cast<char>(f.get());
       f.seekp(static_cast<std::streamoff>(size / 2));
-      f.put('7');
+      f.put(was == '7' ? '8' : '7');
     }
     const auto r = c.Get(("/v1/jobs/" + std::to_string(id) + "/result").c_str());
     EXPECT_EQ(r->status, 409) << damage << ": " << r->body.substr(0, 200);

@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <utility>
+#include <vector>
 
 #include "engine/flow/euler_solver.hpp"
 
@@ -147,6 +150,130 @@ TEST(Multigrid, DualTimeStepsIterateToTheirResidualDrop) {
   EXPECT_LT(std::abs(cl3 - cl6), 1e-3 * std::abs(cl6));
   // The single grid's converged answer is the same flow.
   EXPECT_NEAR(run(6.0, 1, nullptr), cl6, 1e-4 * std::abs(cl6));
+}
+
+// The CT5 motion on the coarse mesh in dual time, 24 steps per cycle, `steps` steps from the
+// converged steady flow; each step's inner convergence into `out`.
+std::vector<InnerConvergence> ct5_steps(EulerSolver& s, int steps, const InnerIterations& inner) {
+  const double omega = 2.0 * 0.0814 * 0.755, dt = 2.0 * pi / omega / 24;
+  auto pose = [&](double t) {
+    SectionPose p;
+    p.alpha = 2.51 * deg_to_rad * std::sin(omega * t);
+    return p;
+  };
+  s.set_pose(pose(0.0));
+  solve(s, 6.0, 2000);
+  std::vector<InnerConvergence> out;
+  for (int n = 1; n <= steps; ++n) {
+    const SectionPose target = pose(n * dt);
+    out.push_back(s.step_dual_time(dt, inner, [&](const SubiterationInfo&) { return target; }));
+  }
+  return out;
+}
+
+// Starting each step from 2 U_n - U_n-1 instead of U_n: the drop is measured from the same
+// reference (the residual of U_n; on the first BDF2 step, where U_n is the same in both runs, the
+// reference is the same number), every step reaches it, in fewer iterations in all, and the flow
+// is at least as close to the tightly converged one.
+TEST(Multigrid, AnExtrapolatedStartReachesTheSameDropInFewerIterations) {
+  auto run = [](bool extrapolate, double orders, std::vector<InnerConvergence>* steps) {
+    SolverOptions o = options(0.755, 0.0, 3);
+    o.dual_time_extrapolate = extrapolate;
+    EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), o);
+    const std::vector<InnerConvergence> c = ct5_steps(s, 10, InnerIterations{200, orders});
+    if (steps) *steps = c;
+    return s.loads().cl;
+  };
+  std::vector<InnerConvergence> from_previous, from_extrapolated;
+  const double cl_previous = run(false, 2.0, &from_previous);
+  const double cl_extrapolated = run(true, 2.0, &from_extrapolated);
+  const double cl_tight = run(false, 6.0, nullptr);
+  ASSERT_EQ(from_previous.size(), from_extrapolated.size());
+  // Step 1 is BDF1 (no extrapolation): the same step in both runs.
+  EXPECT_EQ(from_previous[0].iterations, from_extrapolated[0].iterations);
+  EXPECT_NEAR(from_extrapolated[1].first_residual, from_previous[1].first_residual,
+              1e-9 * from_previous[1].first_residual);
+  int iterations_previous = 0, iterations_extrapolated = 0;
+  for (std::size_t n = 0; n < from_previous.size(); ++n) {
+    EXPECT_TRUE(from_extrapolated[n].reached);
+    EXPECT_GE(from_extrapolated[n].drop_orders, 2.0);
+    iterations_previous += from_previous[n].iterations;
+    iterations_extrapolated += from_extrapolated[n].iterations;
+  }
+  EXPECT_LT(iterations_extrapolated, iterations_previous);
+  EXPECT_LE(std::abs(cl_extrapolated - cl_tight), std::abs(cl_previous - cl_tight) + 1e-9);
+  EXPECT_LT(std::abs(cl_extrapolated - cl_tight), 1e-3 * std::abs(cl_tight));
+}
+
+// After a step that stopped at its cap short of the drop, the next starts from U_n: with every
+// step capped, the extrapolating solver is the other to the bit.
+TEST(Multigrid, AfterACappedStepTheNextStartsFromThePreviousLevel) {
+  auto state = [](bool extrapolate) {
+    SolverOptions o = options(0.755, 0.0, 3);
+    o.dual_time_extrapolate = extrapolate;
+    EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), o);
+    for (const InnerConvergence& c : ct5_steps(s, 4, InnerIterations{2, 8.0})) EXPECT_FALSE(c.reached);
+    return s.state();
+  };
+  const std::vector<Conserved> a = state(true), b = state(false);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(Conserved)));
+}
+
+// Where the extrapolation is a worse start than U_n (here a motion that turns back, so that
+// 2 U_n - U_n-1 overshoots), the step starts again from U_n: it costs the one iteration that found
+// out, and the step ends where the start from U_n ends.
+TEST(Multigrid, AWorseExtrapolationIsReplacedByThePreviousLevel) {
+  auto run = [](bool extrapolate, std::vector<InnerConvergence>& steps) {
+    SolverOptions o = options(0.755, 0.0, 3);
+    o.dual_time_extrapolate = extrapolate;
+    EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), o);
+    solve(s, 6.0, 2000);
+    for (const double alpha_deg : {1.0, 2.0, 0.0}) {
+      SectionPose target;
+      target.alpha = alpha_deg * deg_to_rad;
+      steps.push_back(
+          s.step_dual_time(1.0, InnerIterations{200, 2.0}, [&](const SubiterationInfo&) { return target; }));
+    }
+    return s.loads().cl;
+  };
+  std::vector<InnerConvergence> from_previous, from_extrapolated;
+  const double cl_previous = run(false, from_previous), cl_extrapolated = run(true, from_extrapolated);
+  EXPECT_TRUE(from_extrapolated[1].extrapolated_start);   // still going one way: the better start
+  EXPECT_FALSE(from_extrapolated[2].extrapolated_start);  // turned back: found worse, replaced
+  EXPECT_FALSE(from_previous[1].extrapolated_start);
+  EXPECT_TRUE(from_extrapolated[2].reached);
+  EXPECT_LE(from_extrapolated[2].iterations, from_previous[2].iterations + 1);
+  EXPECT_NEAR(cl_extrapolated, cl_previous, 1e-2 * std::abs(cl_previous) + 1e-4);
+}
+
+// Dual time on fewer levels than the steady iterations (MultigridOptions::dual_time_levels, the
+// steps from the extrapolated start): the count is capped by the levels there are, two levels
+// converge each step to the flow the three-level cycles converge to, and at 2 orders they stop
+// close to it.
+TEST(Multigrid, DualTimeOnTwoLevelsConvergesToTheSameFlow) {
+  const mesh::OMesh fine = mesh::make_o_mesh(naca0012, mesh::o_mesh_preset("coarse"));
+  for (const auto& [dual_levels, expected] : {std::pair{0, 2}, {2, 1}, {3, 2}, {5, 2}, {1, 0}}) {
+    MultigridOptions m = options(0.755, 0.0, 4).multigrid;  // 64 x 16: 2 coarse levels
+    m.dual_time_levels = dual_levels;
+    const CoarseLevels levels(fine, m, InnerBoundary::wall, Freestream{0.755, 0.0}, multigrid_smoothing_cfl);
+    EXPECT_EQ(levels.size(), 2u);
+    EXPECT_EQ(levels.extrapolated_step_size(), static_cast<std::size_t>(expected)) << dual_levels;
+  }
+  auto run = [](int dual_levels, double orders) {
+    SolverOptions o = options(0.755, 0.0, 3);
+    o.multigrid.dual_time_levels = dual_levels;
+    o.dual_time_extrapolate = true;
+    EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), o);
+    for (const InnerConvergence& c : ct5_steps(s, 8, InnerIterations{200, orders})) EXPECT_TRUE(c.reached);
+    return s.loads().cl;
+  };
+  const double tight3 = run(3, 7.0), tight2 = run(2, 7.0);
+  EXPECT_NEAR(tight2, tight3, 1e-6 * std::abs(tight3));
+  // Measured at 2 orders: 3.8e-4 of Cl off the 7-order flow (three levels: 1.9e-4; two levels from
+  // U_n, not offered, 2.6e-3 against three levels' 1.1e-4: the smooth error the residual does not
+  // show, which the extrapolated start hardly has).
+  EXPECT_NEAR(run(2, 2.0), tight3, 1e-3 * std::abs(tight3));
 }
 
 TEST(Multigrid, ACappedStepSaysItFellShort) {

@@ -204,6 +204,26 @@ TEST(SteadyStartCache, SharedStartGivesTheSameRunAsItsOwn) {
   EXPECT_NE(moved_own.history->cl.front(), own.history->cl.front());
 }
 
+// A run whose steady start stopped short of its drop says so, and so does a run that takes that
+// start from the shared cache; a converged start adds no note.
+TEST(SteadyStartCache, AnUnconvergedStartIsNotedOnEveryRunThatUsesIt) {
+  sim::Case c = coarse_euler_64a006(0.85, 2.0, sim::TimeScheme::dual_time);
+  c.timeline.tbar_end = 0.2;
+  auto start_note = [](const std::vector<std::string>& notes) {
+    for (const std::string& n : notes)
+      if (n.find("steady start's density residual fell") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_FALSE(start_note(runs::run_response(c, {}).notes));
+  c.numerics.max_iterations = 10;  // the start stops after 10 cycles, about 1 order down
+  sim::SteadyStartCache start;
+  EXPECT_TRUE(start_note(runs::run_response(c, {}, &start).notes));
+  ASSERT_TRUE(start.flow != nullptr);
+  sim::Case other = c;
+  other.speed.ubar = 2.3;
+  EXPECT_TRUE(start_note(runs::run_response(other, {}, &start).notes));
+}
+
 // The same for closed loops that differ in the controller and actuator (a suppression map's runs):
 // a run from the shared start is bit for bit the run that solves its own.
 TEST(SteadyStartCache, ClosedLoopsOfAMapShareTheStart) {
