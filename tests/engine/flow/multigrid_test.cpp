@@ -116,44 +116,8 @@ TEST(Multigrid, UniformFlowStaysUniformOnAMovingMeshInDualTime) {
   EXPECT_LT(worst, 1e-12);
 }
 
-// Dual time converged by a criterion: every step iterates until its residual fell the asked orders
-// (and says so), in fewer iterations than the cap, and a tighter criterion changes the loads less
-// than a looser one does.
-TEST(Multigrid, DualTimeStepsIterateToTheirResidualDrop) {
-  auto run = [](double orders, int levels, std::vector<InnerConvergence>* steps) {
-    EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), options(0.755, 0.0, levels));
-    const double omega = 2.0 * 0.0814 * 0.755, dt = 2.0 * pi / omega / 24;
-    auto pose = [&](double t) {
-      SectionPose p;
-      p.alpha = 2.51 * deg_to_rad * std::sin(omega * t);
-      return p;
-    };
-    s.set_pose(pose(0.0));
-    solve(s, 6.0, 2000);
-    for (int n = 1; n <= 8; ++n) {
-      const SectionPose target = pose(n * dt);
-      const InnerConvergence c = s.step_dual_time(dt, InnerIterations{levels > 1 ? 200 : 3000, orders},
-                                                  [&](const SubiterationInfo&) { return target; });
-      if (steps) steps->push_back(c);
-    }
-    return s.loads().cl;
-  };
-  std::vector<InnerConvergence> steps;
-  const double cl3 = run(3.0, 3, &steps);
-  for (const InnerConvergence& c : steps) {
-    EXPECT_TRUE(c.reached);
-    EXPECT_GE(c.drop_orders, 3.0);
-    EXPECT_LT(c.iterations, 200);
-  }
-  const double cl2 = run(2.0, 3, nullptr), cl6 = run(6.0, 3, nullptr);
-  EXPECT_LT(std::abs(cl3 - cl6), std::abs(cl2 - cl6) + 1e-9);
-  EXPECT_LT(std::abs(cl3 - cl6), 1e-3 * std::abs(cl6));
-  // The single grid's converged answer is the same flow.
-  EXPECT_NEAR(run(6.0, 1, nullptr), cl6, 1e-4 * std::abs(cl6));
-}
-
 // The CT5 motion on the coarse mesh in dual time, 24 steps per cycle, `steps` steps from the
-// converged steady flow; each step's inner convergence into `out`.
+// converged steady flow; each step's inner convergence.
 std::vector<InnerConvergence> ct5_steps(EulerSolver& s, int steps, const InnerIterations& inner) {
   const double omega = 2.0 * 0.0814 * 0.755, dt = 2.0 * pi / omega / 24;
   auto pose = [&](double t) {
@@ -169,6 +133,30 @@ std::vector<InnerConvergence> ct5_steps(EulerSolver& s, int steps, const InnerIt
     out.push_back(s.step_dual_time(dt, inner, [&](const SubiterationInfo&) { return target; }));
   }
   return out;
+}
+
+// Dual time converged by a criterion: every step iterates until its residual fell the asked orders
+// (and says so), in fewer iterations than the cap, and a tighter criterion changes the loads less
+// than a looser one does.
+TEST(Multigrid, DualTimeStepsIterateToTheirResidualDrop) {
+  auto run = [](double orders, int levels, std::vector<InnerConvergence>* steps) {
+    EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), options(0.755, 0.0, levels));
+    const std::vector<InnerConvergence> c = ct5_steps(s, 8, InnerIterations{levels > 1 ? 200 : 3000, orders});
+    if (steps) *steps = c;
+    return s.loads().cl;
+  };
+  std::vector<InnerConvergence> steps;
+  const double cl3 = run(3.0, 3, &steps);
+  for (const InnerConvergence& c : steps) {
+    EXPECT_TRUE(c.reached);
+    EXPECT_GE(c.drop_orders, 3.0);
+    EXPECT_LT(c.iterations, 200);
+  }
+  const double cl2 = run(2.0, 3, nullptr), cl6 = run(6.0, 3, nullptr);
+  EXPECT_LT(std::abs(cl3 - cl6), std::abs(cl2 - cl6) + 1e-9);
+  EXPECT_LT(std::abs(cl3 - cl6), 1e-3 * std::abs(cl6));
+  // The single grid's converged answer is the same flow.
+  EXPECT_NEAR(run(6.0, 1, nullptr), cl6, 1e-4 * std::abs(cl6));
 }
 
 // Starting each step from 2 U_n - U_n-1 instead of U_n: the drop is measured from the same
