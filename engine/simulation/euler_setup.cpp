@@ -23,8 +23,7 @@ flow::SteadyControls euler_steady_controls(const Case& c, double max_drop_orders
 }
 
 int dual_time_multigrid_levels(const NumericsSpec& n) {
-  return n.subiteration_multigrid_levels > 0 ? n.subiteration_multigrid_levels
-                                             : automatic_extrapolated_step_levels;
+  return n.subiteration_multigrid_levels > 0 ? n.subiteration_multigrid_levels : n.multigrid_levels;
 }
 
 flow::SolverOptions euler_solver_options(const Case& c, double pitch_axis_x, const RunControl& control) {

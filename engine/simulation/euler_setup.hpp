@@ -31,10 +31,9 @@ inline ParallelRows* case_tasks(const Case& c, const RunControl& control) {
 flow::SteadyControls euler_steady_controls(const Case& c,
                                            double max_drop_orders = std::numeric_limits<double>::infinity());
 /// The multigrid levels of a dual-time step from the extrapolated start
-/// (flow::MultigridOptions::dual_time_levels) from numerics.subiteration_multigrid_levels;
-/// automatic (0): two (measured: docs/engine.md, "The start and the levels of the dual-time
-/// cycles"). A step from U_n cycles on numerics.multigrid_levels.
-inline constexpr int automatic_extrapolated_step_levels = 2;
+/// (flow::MultigridOptions::dual_time_levels): numerics.subiteration_multigrid_levels, 0 for
+/// numerics.multigrid_levels (measured: docs/engine.md, "The start and the levels of the
+/// dual-time cycles"). A step from U_n cycles on numerics.multigrid_levels.
 int dual_time_multigrid_levels(const NumericsSpec& numerics);
 /// The note of a steady solve that stopped at numerics.max_iterations short of its drop (`what`:
 /// "the density residual" for kind steady, "the steady start's density residual" for the start of
