@@ -1854,10 +1854,10 @@ components:
                 extrapolation (numerics.subiteration_start extrapolated), the fine mesh included, at most
                 numerics.multigrid_levels (1: the fine level alone, with the multigrid's Courant number and
                 smoother; 0: numerics.multigrid_levels); a step from U_n cycles on numerics.multigrid_levels.
-                2 levels take as many cycles per step as 4 at small steps (fig4, CT5 at 40 steps: 1.2-1.3x
-                faster) but stop far from the converged flow at large ones (Isogai case A at M 0.90, Ubar
-                22.9: growth -0.08 per tbar against +0.25): docs/engine.md, The start and the levels of the
-                dual-time cycles. Unit: levels."
+                2 levels take as many cycles per step as 4 at small steps (fig4, CT5 at 40 steps: 1.3-1.4x
+                faster than the default) but stop far from the converged flow at large ones (Isogai case A at
+                M 0.90, Ubar 22.9: growth -0.08 per tbar against +0.25): docs/engine.md, The start and the
+                levels of the dual-time cycles. Unit: levels."
               type: integer
               minimum: 0
               maximum: 5

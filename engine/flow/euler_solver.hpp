@@ -241,9 +241,10 @@ class EulerSolver {
   std::vector<Conserved> U_;
   // Dual time: the previous level.
   bool have_previous_ = false;
+  // The last dual-time step's inner iterations reached their target (else the next does not extrapolate).
   bool previous_step_reached_ = true;
-  mesh::MovingFaces moving_;  // dual time: the faces and areas of the last mesh position but one (reused)  //
-                              // the last dual-time step's inner iterations reached their target
+  // Dual time: the faces and areas of the mesh position before the last one (their arrays reused).
+  mesh::MovingFaces moving_;
   std::vector<Vec2> x_prev_;
   std::vector<double> V_prev_;
   std::vector<Conserved> U_prev_;

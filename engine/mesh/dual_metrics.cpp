@@ -124,9 +124,8 @@ void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vect
                           const Vec2 n1 = right_normal(q1 - p1);
                           const Vec2 n = at_end ? n1 : n_mid;
                           const double s = 0.5 * ((p1 - p0) + (q1 - q0)).dot(n_mid) * inv_dt;
-                          const double f =
-                              0.25 *
-                              (p1 + q1).dot(n1);  // area of a polygon: 1/2 sum of side midpoint . side normal
+                          // Area of a polygon: 1/2 the sum of side midpoint . side normal.
+                          const double f = 0.25 * (p1 + q1).dot(n1);
                           if (kind == 0) {
                             g.edge_normal[k] += n;
                             g.edge_sweep[k] += s;

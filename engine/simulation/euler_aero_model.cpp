@@ -109,8 +109,7 @@ class EulerAeroModel final : public AerodynamicModel {
   structure::AeroCoefficients loads() const override { return loads_; }
   void record_convergence(ModelReport& report, std::vector<std::string>& notes) const override {
     tally_.record(report.inner, notes);
-    if (auto note = steady_shortfall_note(start_convergence_, "the steady start's density residual"))
-      notes.push_back(*note + " (at most 6 for a start): the motion starts from an unconverged flow");
+    if (auto note = steady_start_shortfall_note(start_convergence_)) notes.push_back(*note);
   }
   bool shock_positions(double& upper, double& lower) const override {
     const flow::ShockPositions s = flow::find_shocks(solver_.surface(), mach_);

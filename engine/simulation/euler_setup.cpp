@@ -49,6 +49,12 @@ std::optional<std::string> steady_shortfall_note(const flow::SteadyResult& s, st
          std::to_string(s.iterations) + " iterations, short of numerics.residual_drop_orders";
 }
 
+std::optional<std::string> steady_start_shortfall_note(const flow::SteadyResult& start) {
+  const auto note = steady_shortfall_note(start, "the steady start's density residual");
+  if (!note) return std::nullopt;
+  return *note + " (at most 6 for a start): the motion starts from an unconverged flow";
+}
+
 flow::InnerIterations euler_inner_iterations(const Case& c) {
   return {c.numerics.subiterations, c.numerics.subiteration_drop_orders};
 }

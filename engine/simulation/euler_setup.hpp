@@ -39,6 +39,8 @@ int dual_time_multigrid_levels(const NumericsSpec& numerics);
 /// "the density residual" for kind steady, "the steady start's density residual" for the start of
 /// an unsteady run); none when it converged.
 std::optional<std::string> steady_shortfall_note(const flow::SteadyResult& s, std::string_view what);
+/// The same for the steady start of an unsteady run (its drop capped at 6 orders).
+std::optional<std::string> steady_start_shortfall_note(const flow::SteadyResult& start);
 /// Dual time's inner iterations: numerics.subiterations (the cap) and numerics.subiteration_drop_orders.
 flow::InnerIterations euler_inner_iterations(const Case& c);
 /// The hinge x / c of the case's flap, (1 + c_beta) / 2.

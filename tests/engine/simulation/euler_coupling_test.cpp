@@ -215,7 +215,7 @@ TEST(SteadyStartCache, AnUnconvergedStartIsNotedOnEveryRunThatUsesIt) {
     return false;
   };
   EXPECT_FALSE(start_note(runs::run_response(c, {}).notes));
-  c.numerics.max_iterations = 10;  // the start stops after 10 cycles, about 1 order down
+  c.numerics.max_iterations = 10;  // the start stops after 10 cycles, short of its 6 orders
   sim::SteadyStartCache start;
   EXPECT_TRUE(start_note(runs::run_response(c, {}, &start).notes));
   ASSERT_TRUE(start.flow != nullptr);
