@@ -1815,6 +1815,19 @@ components:
               maximum: 10000
               default: 40
               x-unit: steps
+            min_steps_per_cycle:
+              description: "Dual time, kinds response, flutter and flutter_sweep (Euler): the fewest time steps per cycle of
+                the response's frequency. A response whose first 2 tbar show fewer at numerics.steps_per_tbar
+                is run again from the start at enough steps per tbar (at most 8 times numerics.steps_per_tbar;
+                the result's dtau and the flutter trials' steps_per_tbar say what was used), and a response
+                that ends with fewer gets a note. BDF2 puts the frequency about (omega dt)^2 / 3 low: 1 % at
+                36 steps per cycle, 11 % at 9 (docs/engine.md, Time steps that resolve the response). 0: never
+                run again. Unit: steps."
+              type: integer
+              minimum: 0
+              maximum: 1000
+              default: 36
+              x-unit: steps
             subiterations:
               description: "Dual time: most pseudo-time iterations (multigrid cycles) per physical step; with
                 numerics.subiteration_drop_orders 0, exactly this many. Unit: iterations."

@@ -124,7 +124,7 @@ BracketResult bracket_flutter_speed(const std::function<ResponseEstimate(double 
   BracketResult out;
   auto eval = [&](double u) {
     const ResponseEstimate e = response(u);
-    out.trials.push_back({u, e.growth_rate_per_tbar, e.frequency_ratio});
+    out.trials.push_back({u, e.growth_rate_per_tbar, e.frequency_ratio, e.steps_per_tbar});
     return out.trials.back();
   };
   BracketTrial lo = eval(options.ubar_low);

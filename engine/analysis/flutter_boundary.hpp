@@ -44,6 +44,7 @@ struct ResponseEstimate {
   double growth_rate_per_tbar = 0.0;
   double frequency_ratio = 0.0;
   double confidence = 0.0;
+  double steps_per_tbar = 0.0;  // the time steps per tbar the response ran at (0: not a stepped run)
 };
 
 struct BracketOptions {
@@ -55,6 +56,7 @@ struct BracketOptions {
 
 struct BracketTrial {
   double ubar, growth_rate_per_tbar, frequency_ratio;
+  double steps_per_tbar = 0.0;  // ResponseEstimate::steps_per_tbar
 };
 
 struct BracketResult {

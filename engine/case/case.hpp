@@ -57,7 +57,8 @@ struct NumericsSpec {
   double k2 = 0.5;                    // JST 2nd-difference coefficient
   double k4 = 1.0 / 32.0;             // JST 4th-difference coefficient
   int steps_per_tbar = 40;            // dual time: physical steps per tbar
-  int subiterations = 50;             // dual time: most pseudo-time iterations per physical step
+  int min_steps_per_cycle = 36;  // dual time, kinds response and flutter: steps per cycle of the response
+  int subiterations = 50;        // dual time: most pseudo-time iterations per physical step
   double subiteration_drop_orders =
       2.0;  // dual time: iterate until the residual fell this much (0: always `subiterations`)
   int multigrid_levels = 4;  // grid levels of the steady and pseudo-time iterations (1: single grid)

@@ -214,6 +214,16 @@ std::vector<FieldSpec> make_case_fields() {
   f.push_back(number("numerics.steps_per_tbar", &Case::numerics, &NumericsSpec::steps_per_tbar, "steps",
                      between(4, 10000),
                      "Dual time: physical time steps per tbar (kind forced: per cycle of the motion)."));
+  f.push_back(
+      number("numerics.min_steps_per_cycle", &Case::numerics, &NumericsSpec::min_steps_per_cycle, "steps",
+             between(0, 1000),
+             "Dual time, kinds response, flutter and flutter_sweep (Euler): the fewest time steps per "
+             "cycle of the response's frequency. A response whose first 2 tbar show fewer at "
+             "numerics.steps_per_tbar is run again from the start at enough steps per tbar (at "
+             "most 8 times numerics.steps_per_tbar; the result's dtau and the flutter trials' "
+             "steps_per_tbar say what was used), and a response that ends with fewer gets a note. "
+             "BDF2 puts the frequency about (omega dt)^2 / 3 low: 1 % at 36 steps per cycle, 11 % at 9 "
+             "(docs/engine.md, Time steps that resolve the response). 0: never run again."));
   f.push_back(number("numerics.subiterations", &Case::numerics, &NumericsSpec::subiterations, "iterations",
                      between(1, 500),
                      "Dual time: most pseudo-time iterations (multigrid cycles) per physical step; with "

@@ -102,9 +102,9 @@ FlutterResult run_flutter_by_responses(const simulation::Case& c, const RunContr
   r.point = flutter_point(c, b.found, b.ubar, b.frequency_ratio);
   simulation::ResultTable t;
   t.name = "trials";
-  t.columns = {"ubar", "growth_rate_per_tbar", "frequency_ratio"};
+  t.columns = {"ubar", "growth_rate_per_tbar", "frequency_ratio", "steps_per_tbar"};
   for (const analysis::BracketTrial& x : b.trials)
-    t.rows.push_back({x.ubar, x.growth_rate_per_tbar, x.frequency_ratio});
+    t.rows.push_back({x.ubar, x.growth_rate_per_tbar, x.frequency_ratio, x.steps_per_tbar});
   using simulation::axis;
   t.views = {simulation::plot_view("Growth rate of the trial responses against Ubar",
                                    axis("ubar", "Ubar = U / (b ω_α)"),
@@ -116,6 +116,15 @@ FlutterResult run_flutter_by_responses(const simulation::Case& c, const RunContr
                       simulation::x_line_mark("static divergence (flap held)", "divergence_ubar_flap_held")};
   t.views[1].marks = {simulation::point_mark("flutter", "flutter_ubar", "flutter_frequency_ratio")};
   r.tables.push_back(t);
+  int refined = 0;
+  for (const analysis::BracketTrial& x : b.trials)
+    refined += x.steps_per_tbar > c.numerics.steps_per_tbar + 0.5;
+  if (refined > 0)
+    r.notes.push_back(std::to_string(refined) + " of the " + std::to_string(b.trials.size()) +
+                      " trials ran at more steps per tbar than numerics.steps_per_tbar " +
+                      std::to_string(c.numerics.steps_per_tbar) +
+                      " (table trials, column steps_per_tbar): at it their responses had fewer than "
+                      "numerics.min_steps_per_cycle steps per cycle.");
   add_static_divergence(c, analysis::euler_static_divergence(c, control.part(0.95, 1.0, "static divergence")),
                         r);
   return r;
@@ -131,13 +140,14 @@ analysis::ResponseEstimate response_estimate(const simulation::Case& c, double u
   if (trial.timeline.stop_alpha_deg <= 0.0 && trial.flow.aero_model == simulation::AeroModel::euler)
     trial.timeline.stop_alpha_deg = std::max(5.0, 10.0 * std::abs(trial.initial.alpha_deg));
   // The trial's damping only: the kind's other figures (shock excursion, eigenvalue) are not needed here.
-  ResponseResult r = simulate_response(trial, control, start);
-  const analysis::ResponseDamping d = analysis::response_damping(*r.history, r.notes);
+  const ResponseResult r = simulate_response(trial, control, start);
+  const analysis::ResponseDamping& d = r.damping;
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   analysis::ResponseEstimate e;
   e.growth_rate_per_tbar = d.growth_rate_per_tbar.value_or(nan);
   e.frequency_ratio = d.frequency_ratio.value_or(nan);
   e.confidence = d.fit_confidence.value_or(nan);
+  e.steps_per_tbar = r.steps_per_tbar;
   return e;
 }
 

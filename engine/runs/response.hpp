@@ -7,8 +7,11 @@
 #include "engine/simulation/coupled_run.hpp"
 
 namespace flutterlab::runs {
-/// The coupled run alone: the history, its tables and snapshots, peaks, the stop and the model's
-/// convergence, without the figures fitted to the history (what a flutter search's trials need).
+/// The coupled run and its damping: the history, its tables and snapshots, peaks, the stop, the
+/// model's convergence and analysis::response_damping, without the kind's other figures (what a
+/// flutter search's trials need). An Euler dual-time response whose first 2 tbar show fewer than
+/// numerics.min_steps_per_cycle steps per cycle runs again at enough steps per tbar (at most twice,
+/// at most 8 times numerics.steps_per_tbar), noted; one that ends with fewer is noted.
 ResponseResult simulate_response(const simulation::Case& c, const RunControl& control,
                                  simulation::SteadyStartCache* start = nullptr);
 

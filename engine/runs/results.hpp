@@ -40,6 +40,7 @@ struct ForcedResult : simulation::RunOutputs {
 struct ResponseResult : simulation::RunOutputs {
   double peak_xi = 0.0, peak_alpha_deg = 0.0, peak_beta_deg = 0.0, final_alpha_deg = 0.0;
   double time_steps = 0.0, dtau = 0.0;
+  double steps_per_tbar = 0.0;  // 2 pi / dtau: the steps per tbar the response ran at
   simulation::RunStop stop;
   simulation::ModelReport model;
   analysis::ResponseDamping damping;
