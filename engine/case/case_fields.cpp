@@ -248,10 +248,10 @@ std::vector<FieldSpec> make_case_fields() {
                      "at most numerics.multigrid_levels (1: the fine level alone, with the multigrid's "
                      "Courant number and smoother; 0: numerics.multigrid_levels); a step from U_n cycles on "
                      "numerics.multigrid_levels. 2 levels take as many cycles per step as 4 at small steps "
-                     "(fig4, CT5 at 40 steps: 1.3-1.4x faster than the default) but stop far from the "
-                     "converged flow at large "
-                     "ones (Isogai case A at M 0.90, Ubar 22.9: growth -0.08 per tbar against +0.25): "
-                     "docs/engine.md, The start and the levels of the dual-time cycles."));
+                     "(fig4, CT5 at 40 steps: 1.3-1.4x faster than the default); where the step does not "
+                     "resolve the motion they differ more from the default (Isogai case A at M 0.90 at 9 "
+                     "steps per cycle: growth -0.07 per tbar against +0.24, both far from the resolved "
+                     "0.000): docs/engine.md, The start and the levels of the dual-time cycles."));
   f.push_back(choice("numerics.subiteration_start", &Case::numerics, &NumericsSpec::subiteration_start,
                      subiteration_start_words(),
                      "Dual time: the first iterate of each step, previous (the last level U_n, the default) "
