@@ -1867,27 +1867,28 @@ components:
                 extrapolation (numerics.subiteration_start extrapolated), the fine mesh included, at most
                 numerics.multigrid_levels (1: the fine level alone, with the multigrid's Courant number and
                 smoother; 0: numerics.multigrid_levels); a step from U_n cycles on numerics.multigrid_levels.
-                2 levels take as many cycles per step as 4 at small steps (fig4, CT5 at 40 steps: 1.3-1.4x
-                faster than the default) but stop far from the converged flow at large ones (Isogai case A at
-                M 0.90, Ubar 22.9: growth -0.08 per tbar against +0.25): docs/engine.md, The start and the
-                levels of the dual-time cycles. Unit: levels."
+                In dual time the physical-time term damps the smooth errors the coarse levels are for, so 2
+                levels take as many cycles per step as 4 where the step resolves the motion, each cheaper
+                (fig4 1.3x, CT5 at 40 steps 1.4x faster than 4 levels from U_n, as close to the tightly
+                converged flow): docs/engine.md, The start and the levels of the dual-time cycles. Unit:
+                levels."
               type: integer
               minimum: 0
               maximum: 5
-              default: 0
+              default: 2
               x-unit: levels
             subiteration_start:
-              description: "Dual time: the first iterate of each step, previous (the last level U_n, the default) or
-                extrapolated (2 U_n - U_n-1; a step where that is the worse start, its residual above U_n's,
-                and a step after one that stopped at numerics.subiterations short of its drop start from U_n).
-                The drop of numerics.subiteration_drop_orders is measured from the residual of U_n either way;
-                extrapolated takes 8 % fewer cycles on fig4 but is not closer to the converged flow in every
-                case (docs/engine.md, The start and the levels of the dual-time cycles)."
+              description: "Dual time: the first iterate of each step, extrapolated (2 U_n - U_n-1, the default) or previous
+                (the last level U_n). A step where the extrapolation is the worse start (its residual above
+                U_n's), and a step after one that stopped at numerics.subiterations short of its drop, start
+                from U_n on every level. The drop of numerics.subiteration_drop_orders is measured from the
+                residual of U_n either way (docs/engine.md, The start and the levels of the dual-time
+                cycles)."
               type: string
               enum:
                 - previous
                 - extrapolated
-              default: previous
+              default: extrapolated
               x-unit: ""
             threads:
               description: "Threads of one Euler run: the residual, smoothing and updates split over grid rows, and the

@@ -50,11 +50,19 @@ DampingFit fit_damped_sinusoids(const std::vector<std::vector<double>>& channels
   Eigen::EigenSolver<Eigen::MatrixXd> eig(A.transpose());  // poles of pinv(V1) V2 (row convention)
   const Eigen::VectorXcd z = eig.eigenvalues();
 
-  // Amplitudes per channel: Vandermonde least squares.
+  // Amplitudes per channel: Vandermonde least squares. A column is z^n for a decaying pole and
+  // z^(n - N + 1) for a growing one, so that every column's largest entry is 1: a spurious growing
+  // pole's z^n would otherwise reach 1e30 by the record's end, and the least squares would lose the
+  // other columns to its scale (a fit of the 64A006 response explaining 3 % of it instead of 94 %).
+  // first(m) = z_m^-(N-1) for a growing pole (1 otherwise) turns its amplitude back into the one at n = 0.
   Eigen::MatrixXcd Z(N, M);
+  Eigen::VectorXcd first = Eigen::VectorXcd::Ones(M);
   for (Eigen::Index m = 0; m < M; ++m) {
+    const bool growing = std::abs(z(m)) > 1.0;
+    const cd step = growing ? 1.0 / z(m) : z(m);
     cd zn(1.0, 0.0);
-    for (Eigen::Index n = 0; n < N; ++n, zn *= z(m)) Z(n, m) = zn;
+    for (Eigen::Index n = 0; n < N; ++n, zn *= step) Z(growing ? N - 1 - n : n, m) = zn;
+    if (growing) first(m) = zn / step;  // z^-(N-1)
   }
   const auto qr = Z.colPivHouseholderQr();
   Eigen::VectorXd amp0 = Eigen::VectorXd::Zero(M);
@@ -67,7 +75,7 @@ DampingFit fit_damped_sinusoids(const std::vector<std::vector<double>>& channels
     res2 += (Z * a - y).squaredNorm();
     norm2 += y.squaredNorm();
     const double sc = scale[static_cast<std::size_t>(c)];
-    for (Eigen::Index m = 0; m < M; ++m) amp0(m) += std::abs(a(m)) * sc;
+    for (Eigen::Index m = 0; m < M; ++m) amp0(m) += std::abs(a(m) * first(m)) * sc;
   }
   fit.relative_residual = norm2 > 0.0 ? std::sqrt(res2 / norm2) : 1.0;
 

@@ -63,8 +63,8 @@ struct NumericsSpec {
       2.0;  // dual time: iterate until the residual fell this much (0: always `subiterations`)
   int multigrid_levels = 4;  // grid levels of the steady and pseudo-time iterations (1: single grid)
   flow::MultigridCycle multigrid_cycle = flow::MultigridCycle::w;
-  int subiteration_multigrid_levels = 0;  // dual time: levels of the cycles from the extrapolation (0: all)
-  SubiterationStart subiteration_start = SubiterationStart::previous;  // dual time: first iterate
+  int subiteration_multigrid_levels = 2;  // dual time: levels of the cycles from the extrapolation (0: all)
+  SubiterationStart subiteration_start = SubiterationStart::extrapolated;  // dual time: first iterate
   int threads = 0;  // threads of one run (0: what the runner gives, 1: serial); never changes the result
 };
 

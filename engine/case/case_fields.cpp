@@ -247,20 +247,20 @@ std::vector<FieldSpec> make_case_fields() {
                      "the extrapolation (numerics.subiteration_start extrapolated), the fine mesh included, "
                      "at most numerics.multigrid_levels (1: the fine level alone, with the multigrid's "
                      "Courant number and smoother; 0: numerics.multigrid_levels); a step from U_n cycles on "
-                     "numerics.multigrid_levels. 2 levels take as many cycles per step as 4 at small steps "
-                     "(fig4, CT5 at 40 steps: 1.3-1.4x faster than the default); where the step does not "
-                     "resolve the motion they differ more from the default (Isogai case A at M 0.90 at 9 "
-                     "steps per cycle: growth -0.07 per tbar against +0.24, both far from the resolved "
-                     "0.000): docs/engine.md, The start and the levels of the dual-time cycles."));
-  f.push_back(choice("numerics.subiteration_start", &Case::numerics, &NumericsSpec::subiteration_start,
-                     subiteration_start_words(),
-                     "Dual time: the first iterate of each step, previous (the last level U_n, the default) "
-                     "or extrapolated (2 U_n - U_n-1; a step where that is the worse start, its residual "
-                     "above U_n's, and a step after one that stopped at numerics.subiterations short of "
-                     "its drop start from U_n). The drop of numerics.subiteration_drop_orders is measured "
-                     "from the residual of U_n either way; extrapolated takes 8 % fewer cycles on fig4 but "
-                     "is not closer to the converged flow in every case (docs/engine.md, The start and the "
-                     "levels of the dual-time cycles)."));
+                     "numerics.multigrid_levels. In dual time the physical-time term damps the smooth errors "
+                     "the coarse levels are for, so 2 levels take as many cycles per step as 4 where the "
+                     "step resolves the motion, each cheaper (fig4 1.3x, CT5 at 40 steps 1.4x faster than 4 "
+                     "levels from U_n, as close to the tightly converged flow): docs/engine.md, The start "
+                     "and the levels of the dual-time cycles."));
+  f.push_back(
+      choice("numerics.subiteration_start", &Case::numerics, &NumericsSpec::subiteration_start,
+             subiteration_start_words(),
+             "Dual time: the first iterate of each step, extrapolated (2 U_n - U_n-1, the default) or "
+             "previous (the last level U_n). A step where the extrapolation is the worse start (its "
+             "residual above U_n's), and a step after one that stopped at numerics.subiterations "
+             "short of its drop, start from U_n on every level. The drop of "
+             "numerics.subiteration_drop_orders is measured from the residual of U_n either way "
+             "(docs/engine.md, The start and the levels of the dual-time cycles)."));
   f.push_back(number("numerics.threads", &Case::numerics, &NumericsSpec::threads, "threads", between(0, 32),
                      "Threads of one Euler run: the residual, smoothing and updates split over grid rows, "
                      "and the reduced-order identification's pulse runs side by side. 0: automatic: grid "

@@ -29,11 +29,6 @@ using simulation::surface_interval_tbar;
 using simulation::TimeHistory;
 
 namespace {
-// How far into a response its frequency is measured for numerics.min_steps_per_cycle, tbar.
-constexpr double resolution_check_tbar = 2.0;
-// The most a response's steps per tbar are raised to resolve it, times numerics.steps_per_tbar.
-constexpr int most_refinement = 8;
-
 bool checks_time_resolution(const Case& c) {
   return c.flow.aero_model == AeroModel::euler && c.numerics.scheme == simulation::TimeScheme::dual_time &&
          c.numerics.min_steps_per_cycle > 0;
@@ -93,7 +88,7 @@ ResponseResult simulate_response(const Case& c, const RunControl& control, Stead
     double shown = 0.0;  // the fraction reported so far: a run started again goes on from it
     for (int attempt = 0;; ++attempt) {
       run->advance_to(check, current.part(0.0, share, ""));
-      if (attempt == 2) break;
+      if (attempt == most_resolution_reruns) break;
       const int steps = run_case.numerics.steps_per_tbar;
       const std::optional<double> f = fitted_frequency_ratio(run->history());
       const std::optional<int> needed =

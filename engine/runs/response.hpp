@@ -7,6 +7,12 @@
 #include "engine/simulation/coupled_run.hpp"
 
 namespace flutterlab::runs {
+/// numerics.min_steps_per_cycle: how far into a response its frequency is measured (tbar), and the
+/// most its steps per tbar are raised to, times numerics.steps_per_tbar (at most twice).
+inline constexpr double resolution_check_tbar = 2.0;
+inline constexpr int most_refinement = 8;
+inline constexpr int most_resolution_reruns = 2;
+
 /// The coupled run and its damping: the history, its tables and snapshots, peaks, the stop, the
 /// model's convergence and analysis::response_damping, without the kind's other figures (what a
 /// flutter search's trials need). An Euler dual-time response whose first 2 tbar show fewer than

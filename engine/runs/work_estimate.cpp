@@ -12,6 +12,7 @@
 #include "engine/mesh/deformation.hpp"
 #include "engine/runs/closed_loop.hpp"
 #include "engine/runs/flutter_sweep.hpp"
+#include "engine/runs/response.hpp"
 #include "engine/runs/suppression_map.hpp"
 #include "engine/simulation/coupled_run.hpp"
 #include "engine/simulation/euler_aero_model.hpp"
@@ -140,6 +141,18 @@ void add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bound
     std::vector<std::string> fields = step_fields;
     fields.insert(fields.end(), {"numerics.steps_per_tbar", "numerics.subiterations"});
     add(e, "time steps", nodes, n, iteration_stages(run) * run.numerics.subiterations, with_mesh(fields));
+    if (!closed_loop && run.numerics.min_steps_per_cycle > 0) {
+      // A response not resolved at its step runs again (runs::simulate_response). At worst its first
+      // resolution_check_tbar at the case's step, most_resolution_reruns - 1 more of them at
+      // most_refinement times the steps, and the last run to the end at that: beyond the one run
+      // counted above, (most_refinement - 1 + share (1 + (reruns - 1) most_refinement)) runs.
+      const double share = std::min(resolution_check_tbar, tbar_end) / std::max(tbar_end, 1e-12);
+      const double again =
+          n * ((most_refinement - 1.0) + share * (1.0 + (most_resolution_reruns - 1.0) * most_refinement));
+      fields.push_back("numerics.min_steps_per_cycle");
+      add(e, "time steps run again to resolve the response", nodes, again,
+          iteration_stages(run) * run.numerics.subiterations, with_mesh(fields));
+    }
     // EulerAeroModel::step_dual_time measures dQ/dq at steps 0 and 1 and at every steps_per_tbar-th.
     const double measurements =
         n < 1.0 ? 0.0 : std::min(n, 2.0) + std::floor((n - 1.0) / std::max(1, steps_per_tbar));

@@ -19,6 +19,11 @@
 //                                 (its 6-order drop may end it earlier)
 //   time steps        ni x nj     dual time: the coupled run's steps (*)           5 x numerics.subiterations
 //                                 explicit: the same with the bounded step (**)    5
+//   time steps run    ni x nj     dual time, responses (not closed loops) with      5 x
+//   numerics.subiterations
+//     again                       numerics.min_steps_per_cycle > 0: up to
+//                                 (most_refinement - 1 + share (1 + (reruns - 1) most_refinement))
+//                                 x the steps, share = min(2, tbar_end) / tbar_end
 //   load response     ni x nj     dual time, coupled runs: the measurements of     4 x 5 (four trial
 //                                 dQ/dq, at the first two steps and once per tbar   sub-iterations)
 //                                 (numerics.steps_per_tbar steps)
