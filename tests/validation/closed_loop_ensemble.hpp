@@ -25,6 +25,9 @@
 //         or below fails more often than not. This no longer reproduces the paper's Fig. 6 (most
 //         seeds), so its test is named Regression; docs/control.md, "The Euler ensembles on the
 //         converged engine".
+// Remeasured 24 December 2026 with the extrapolated start on 2 dual-time levels (the defaults since):
+//   fig4 20 of 20 (k 13 as above); fig5 19 of 20 (lost: seed 19), p = 0.95, k = 16, P(X < 16) =
+//   0.003, a rate of 0.76 or below fails more often than not; fig6 5 of 20, the same seeds (k 1).
 // Measured first (issue 21) with 30 single-grid iterations per step: fig4 20 of 20 (k 13), fig5 16
 // of 20 (lost 8, 10, 14, 19; k 12), fig6 11 of 20 (k 6).
 // Each k is the 1st percentile of Binomial(20, p), as for fig4 with Theodorsen above.
@@ -32,7 +35,7 @@ namespace flutterlab::closed_loop_ensemble {
 
 inline constexpr int fig4_theodorsen_k20 = 8;
 inline constexpr int fig4_euler_k20 = 13;
-inline constexpr int fig5_euler_k20 = 13;
+inline constexpr int fig5_euler_k20 = 16;
 inline constexpr int fig6_euler_k20 = 1;
 
 }  // namespace flutterlab::closed_loop_ensemble
