@@ -131,9 +131,9 @@ std::unique_ptr<AerodynamicModel> make_wind_off_model(const structure::SectionPa
 /// initial pose (xi, alpha, beta) is the same. The steady flow depends on none of these, so this
 /// only saves the steady solves.
 struct ObtainedRom;
+struct SolvedSteadyStart;  // the flow and how far its steady solve went (euler_setup.hpp)
 struct SteadyStartCache {
-  std::shared_ptr<const flow::FlowSnapshot> flow;
-  std::shared_ptr<const flow::SteadyResult> flow_convergence;  // how far the steady solve of `flow` went
+  std::shared_ptr<const SolvedSteadyStart> flow;
   std::shared_ptr<const ObtainedRom> rom;  // euler_rom: the family's reduced-order model (aero_rom_run.hpp)
 };
 

@@ -36,17 +36,16 @@ class EulerAeroModel final : public AerodynamicModel {
       throw InvalidInput("speed.ubar", "the Euler coupling needs a reduced speed > 0");
     steady_ = euler_steady_controls(c, 6.0);
     const mesh::SectionPose pose = pose_of(initial_state(c));
-    const flow::FlowSnapshot* shared = start ? start->flow.get() : nullptr;
-    if (shared && mesh::same_position(shared->pose, pose)) {
-      solver_.restore(*shared);
-      if (start->flow_convergence) start_convergence_ = *start->flow_convergence;
+    const SolvedSteadyStart* shared = start ? start->flow.get() : nullptr;
+    if (shared && mesh::same_position(shared->flow.pose, pose)) {
+      solver_.restore(shared->flow);
+      start_convergence_ = shared->convergence;
       remember_start(pose);
     } else {
       solve_start(pose);
-      if (start) {
-        start->flow = std::make_shared<const flow::FlowSnapshot>(solver_.snapshot());
-        start->flow_convergence = std::make_shared<const flow::SteadyResult>(start_convergence_);
-      }
+      if (start)
+        start->flow = std::make_shared<const SolvedSteadyStart>(
+            SolvedSteadyStart{solver_.snapshot(), start_convergence_});
     }
   }
 

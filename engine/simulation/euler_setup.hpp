@@ -13,6 +13,13 @@
 
 namespace flutterlab::simulation {
 
+/// A solved steady start, as SteadyStartCache (coupled_run.hpp) shares it among the runs of a
+/// family: the flow and how far its steady solve went.
+struct SolvedSteadyStart {
+  flow::FlowSnapshot flow;
+  flow::SteadyResult convergence;
+};
+
 /// The case's O-mesh (effective_mesh_options of case_mesh.hpp) clustered at the case's hinge.
 mesh::OMeshOptions euler_mesh_options(const Case& c);
 /// Solver options; pitch_axis_x is the caller's (elastic axis or forced-motion axis). The solver
