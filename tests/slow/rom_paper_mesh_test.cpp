@@ -93,14 +93,15 @@ TEST(RomPaperMesh, IsogaiCaseAFlutterSpeedIndexWithinFivePerCentOfFullEuler) {
   }
 }
 
-// Measured 2026-12-18 (final defaults): fig4 5 of 5 seeds agree (tbar_half within 24 %); fig5 only
-// 2 of 5: full Euler suppresses slowly (tbar_half 5.7-7.7) in seeds 1, 2 and 5 where the model does
-// not. Fig. 5's flap moves up to 4 deg (beta_max 4, Te 0.8 pi), eight times the 0.5 deg the model is
-// checked for, with the shock crossing the hinge: outside the linear model's range. Measured (seed 1,
-// docs/engine.md "Reduced-order aerodynamics", Limits): the model and full Euler agree until the flap
-// sits at its limit with the pitch at 3-7 deg; there full Euler's loads keep the oscillation bounded
-// and the model's grow past 15 deg (seeds 1, 2, 3, 5, before the perturbation). This test fails
-// until the model handles the loads' amplitude dependence; issue 17 stays open on it.
+// Measured 2026-12-24 (the extrapolated start on 2 dual-time levels): fig4 5 of 5 seeds agree
+// (tbar_half within 27 %); fig5 only 1 of 5: full Euler suppresses slowly (tbar_half 4.7-7.7) in
+// seeds 1, 2, 3 and 5 where the model does not (2026-12-18, from U_n on 4 levels: 2 of 5). Fig. 5's flap
+// moves up to 4 deg (beta_max 4, Te 0.8 pi), eight times the 0.5 deg the model is checked for, with the shock
+// crossing the hinge: outside the linear model's range. Measured (seed 1, docs/engine.md "Reduced-order
+// aerodynamics", Limits): the model and full Euler agree until the flap sits at its limit with the pitch at
+// 3-7 deg; there full Euler's loads keep the oscillation bounded and the model's grow past 15 deg (seeds 1,
+// 2, 3, 5, before the perturbation). This test fails until the model handles the loads' amplitude dependence;
+// issue 17 stays open on it.
 TEST(RomPaperMesh, ClosedLoopsFig4AndFig5HaveFullEulersOutcomeInFourOfFiveSeeds) {
   MemoryModelStore models;  // one identification for the ten runs at the condition
   RunControl control;
