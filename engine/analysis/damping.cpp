@@ -53,7 +53,7 @@ DampingFit fit_damped_sinusoids(const std::vector<std::vector<double>>& channels
   // Amplitudes per channel: Vandermonde least squares. A column is z^n for a decaying pole and
   // z^(n - N + 1) for a growing one, so that every column's largest entry is 1: a spurious growing
   // pole's z^n would otherwise reach 1e30 by the record's end, and the least squares would lose the
-  // other columns to its scale (a fit of the 64A006 response explaining 3 % of it instead of 94 %).
+  // other columns to its scale (a fit of the 64A006 response explaining 3 % of it instead of 95 %).
   // first(m) = z_m^-(N-1) for a growing pole (1 otherwise) turns its amplitude back into the one at n = 0.
   Eigen::MatrixXcd Z(N, M);
   Eigen::VectorXcd first = Eigen::VectorXcd::Ones(M);

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <complex>
 
+#include "engine/core/types.hpp"
+
 namespace flutterlab::analysis {
 namespace {
-constexpr double pi = 3.14159265358979323846;
 // Below this many steps per cycle BDF2's principal root no longer tells the frequency.
 constexpr double fewest_steps_per_cycle = 3.0;
 }  // namespace

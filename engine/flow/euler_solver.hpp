@@ -65,7 +65,7 @@ struct SolverOptions {
   bool farfield_vortex = true;
   // Dual time: start the subiterations from 2 U_n - U_n-1 instead of U_n (the drop still measured
   // from U_n's residual; euler_dual_time.cpp). Off here; the case's numerics.subiteration_start
-  // (default previous) sets it (docs/engine.md, "Multigrid and dual-time convergence").
+  // (default extrapolated) sets it (docs/engine.md, "Multigrid and dual-time convergence").
   bool dual_time_extrapolate = false;
   // Steady iterations and the pseudo-time iterations of dual time: FAS multigrid (multigrid.hpp;
   // levels 1 = single grid).

@@ -19,8 +19,8 @@ struct MultigridOptions {
   // Grid levels of the pseudo-time cycles of a dual-time step that starts from the extrapolation
   // 2 U_n - U_n-1, the fine one included, at most `levels` (0: `levels`); a step from U_n cycles on
   // `levels`. In dual time the physical-time term damps the smooth errors the coarsest levels are
-  // for, at small steps; at large ones two levels stop far from the converged flow (docs/engine.md,
-  // "The start and the levels of the dual-time cycles").
+  // for where the step resolves the motion (docs/engine.md, "The start and the levels of the
+  // dual-time cycles"; the case's numerics.subiteration_multigrid_levels, default 2, sets it).
   int dual_time_levels = 0;
   MultigridCycle cycle = MultigridCycle::w;
   double cfl_coarse = 12.0;           // Courant number on the coarse levels (with residual smoothing)

@@ -129,7 +129,7 @@ ResponseResult simulate_response(const Case& c, const RunControl& control, Stead
   r.final_alpha_deg = h.alpha_deg.back();
   r.time_steps = static_cast<double>(run->n_steps());
   r.dtau = run->dtau();
-  r.steps_per_tbar = 2.0 * 3.14159265358979323846 / r.dtau;
+  r.steps_per_tbar = 2.0 * pi / r.dtau;
   r.stop = run->record_amplitude_stop(r.notes);
   run->model().record_convergence(r.model, r.notes);
   if (c.flow.aero_model == AeroModel::theodorsen)
