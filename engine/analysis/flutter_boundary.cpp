@@ -90,62 +90,141 @@ double jones_time_domain_flutter_ubar(const structure::SectionParameters& s, dou
 }
 
 namespace {
-// Illinois false position between a stable `lo` and an unstable `hi`.
-template <class Eval>
-BracketResult refine_bracket(Eval& eval, BracketTrial lo, BracketTrial hi, const BracketOptions& options,
-                             BracketResult& out) {
-  // Illinois false position: the retained end's value is halved when it is kept twice in a row.
-  double glo = lo.growth_rate_per_tbar, ghi = hi.growth_rate_per_tbar;
-  int side = 0;
-  while (static_cast<int>(out.trials.size()) < options.max_evaluations &&
-         hi.ubar - lo.ubar > options.relative_tolerance * hi.ubar) {
-    const double u = (lo.ubar * ghi - hi.ubar * glo) / (ghi - glo);
-    const BracketTrial t = eval(u);
-    if (t.growth_rate_per_tbar > 0.0) {
-      hi = t, ghi = t.growth_rate_per_tbar;
-      if (side == -1) glo *= 0.5;
-      side = -1;
-    } else {
-      lo = t, glo = t.growth_rate_per_tbar;
-      if (side == 1) ghi *= 0.5;
-      side = 1;
+
+/// The trials sorted by Ubar, and in it the crossing: the lowest unstable trial `hi` and the trial
+/// below it `hi - 1` (stable). hi is 0 when every trial is unstable, size() when none is.
+struct SortedTrials {
+  std::vector<BracketTrial> by_ubar;
+  std::size_t hi = 0;
+  explicit SortedTrials(const std::vector<BracketTrial>& trials) : by_ubar(trials) {
+    std::sort(by_ubar.begin(), by_ubar.end(),
+              [](const BracketTrial& a, const BracketTrial& b) { return a.ubar < b.ubar; });
+    hi = by_ubar.size();
+    for (std::size_t i = 0; i < by_ubar.size(); ++i)
+      if (by_ubar[i].growth_rate_per_tbar > 0.0) {
+        hi = i;
+        break;
+      }
+  }
+  bool bracketed() const { return hi > 0 && hi < by_ubar.size(); }
+};
+
+/// The zero of the secant between a stable `lo` and an unstable `hi`.
+double secant_zero(const BracketTrial& lo, const BracketTrial& hi) {
+  const double glo = lo.growth_rate_per_tbar, ghi = hi.growth_rate_per_tbar;
+  return (lo.ubar * ghi - hi.ubar * glo) / (ghi - glo);
+}
+
+/// The zero in [lo, hi] of the polynomial through `points` (Newton's divided differences; two of
+/// the points are lo and hi, so it changes sign between them), by bisection to round-off.
+double interpolated_zero(const BracketTrial& lo, const BracketTrial& hi,
+                         const std::vector<BracketTrial>& points) {
+  const std::size_t n = points.size();
+  std::vector<double> c(n);
+  for (std::size_t i = 0; i < n; ++i) c[i] = points[i].growth_rate_per_tbar;
+  for (std::size_t k = 1; k < n; ++k)
+    for (std::size_t i = n - 1; i >= k; --i) c[i] = (c[i] - c[i - 1]) / (points[i].ubar - points[i - k].ubar);
+  auto p = [&](double u) {
+    double v = c[n - 1];
+    for (std::size_t i = n - 1; i-- > 0;) v = c[i] + (u - points[i].ubar) * v;
+    return v;
+  };
+  double a = lo.ubar, b = hi.ubar;
+  for (int i = 0; i < 200 && b - a > 1e-15 * b; ++i) {
+    const double m = 0.5 * (a + b);
+    (p(m) > 0.0 ? b : a) = m;
+  }
+  return 0.5 * (a + b);
+}
+
+}  // namespace
+
+BracketResult search_flutter_speed(const ResponseRound& responses, const BracketOptions& options) {
+  BracketResult out;
+  auto run_round = [&](std::vector<double> ubars) {
+    const std::size_t room =
+        static_cast<std::size_t>(std::max(0, options.max_evaluations)) - out.trials.size();
+    if (ubars.size() > room) ubars.resize(room);
+    const std::vector<ResponseEstimate> e = responses(ubars);
+    ++out.rounds;
+    for (std::size_t i = 0; i < ubars.size(); ++i)
+      out.trials.push_back(
+          {ubars[i], e[i].growth_rate_per_tbar, e[i].frequency_ratio, e[i].steps_per_tbar, out.rounds});
+  };
+  auto room = [&] { return static_cast<int>(out.trials.size()) < options.max_evaluations; };
+  run_round({options.ubar_low, options.ubar_high});
+  // Widen until the growth rate changes sign.
+  for (;;) {
+    const SortedTrials s(out.trials);
+    if (s.bracketed() || !room()) break;
+    if (s.hi == 0) {  // every trial unstable: lower, down to a fifth of ubar_low
+      const double u = s.by_ubar.front().ubar;
+      if (!(u > 0.2 * options.ubar_low)) break;
+      run_round({0.8 * u, 0.64 * u});
+    } else {  // every trial stable: raise
+      const double u = s.by_ubar.back().ubar;
+      run_round({1.25 * u, 1.5625 * u});
     }
   }
-  const double w = lo.growth_rate_per_tbar / (lo.growth_rate_per_tbar - hi.growth_rate_per_tbar);
-  out.found = true;
-  out.ubar = lo.ubar + w * (hi.ubar - lo.ubar);
-  out.frequency_ratio = lo.frequency_ratio + w * (hi.frequency_ratio - lo.frequency_ratio);
-  return out;
+  // Narrow: two speeds about the zero of the quadratic through the bracket and its nearest trial.
+  for (;;) {
+    const SortedTrials s(out.trials);
+    if (!s.bracketed()) return out;
+    const BracketTrial& lo = s.by_ubar[s.hi - 1];
+    const BracketTrial& hi = s.by_ubar[s.hi];
+    const double width = hi.ubar - lo.ubar;
+    // The zero of the highest-order interpolation at hand and its error, estimated by its
+    // difference to the lower orders': the secant alone; the quadratic with the nearest other
+    // trial, against the secant; the cubic with one other trial each side, against both quadratics
+    // (a curve that bends differently either side of the zero, as where two modes' growth rates
+    // cross, shows there).
+    // A neighbour is used only where the growth rate still rises through it (a fit's noise can
+    // make trials a few 1e-4 apart disagree in order; a polynomial through those is noise).
+    const BracketTrial* below = s.hi >= 2 ? &s.by_ubar[s.hi - 2] : nullptr;
+    const BracketTrial* above = s.hi + 1 < s.by_ubar.size() ? &s.by_ubar[s.hi + 1] : nullptr;
+    if (below != nullptr && !(below->growth_rate_per_tbar < lo.growth_rate_per_tbar)) below = nullptr;
+    if (above != nullptr && !(above->growth_rate_per_tbar > hi.growth_rate_per_tbar)) above = nullptr;
+    const double secant = secant_zero(lo, hi);
+    double zero = secant;
+    double error = std::numeric_limits<double>::infinity();
+    if (below != nullptr && above != nullptr) {
+      zero = interpolated_zero(lo, hi, {*below, lo, hi, *above});
+      error = std::max(std::abs(zero - interpolated_zero(lo, hi, {*below, lo, hi})),
+                       std::abs(zero - interpolated_zero(lo, hi, {lo, hi, *above})));
+    } else if (below != nullptr || above != nullptr) {
+      zero = interpolated_zero(lo, hi, {lo, hi, below != nullptr ? *below : *above});
+      error = std::abs(zero - secant);
+    }
+    // Only the cubic's estimate (two comparisons) may end the search short of a narrow bracket: the
+    // quadratic and the secant can agree by chance when the curve bends both ways.
+    const bool estimate_may_end = below != nullptr && above != nullptr;
+    const double tolerance = options.relative_tolerance * hi.ubar;
+    if (width <= tolerance || (estimate_may_end && error <= 0.25 * tolerance) || !room()) {
+      const double w = (zero - lo.ubar) / width;
+      out.found = true;
+      out.ubar = zero;
+      out.frequency_ratio = lo.frequency_ratio + w * (hi.frequency_ratio - lo.frequency_ratio);
+      return out;
+    }
+    // Two speeds either side of the zero, twice its estimated error away (a quarter of the bracket
+    // with no third trial), each at most halfway from the zero to its end of the bracket, so that
+    // a zero near one end still moves the other.
+    const double d = std::isfinite(error) ? std::max(2.0 * error, 0.25 * tolerance) : 0.25 * width;
+    const double a = std::max(zero - d, 0.5 * (lo.ubar + zero)),
+                 b = std::min(zero + d, 0.5 * (zero + hi.ubar));
+    run_round(b - a > 0.01 * tolerance ? std::vector<double>{a, b} : std::vector<double>{zero});
+  }
 }
-}  // namespace
 
 BracketResult bracket_flutter_speed(const std::function<ResponseEstimate(double ubar)>& response,
                                     const BracketOptions& options) {
-  BracketResult out;
-  auto eval = [&](double u) {
-    const ResponseEstimate e = response(u);
-    out.trials.push_back({u, e.growth_rate_per_tbar, e.frequency_ratio, e.steps_per_tbar});
-    return out.trials.back();
-  };
-  BracketTrial lo = eval(options.ubar_low);
-  if (lo.growth_rate_per_tbar > 0.0) {
-    // Unstable already: lower the low end by 20 % steps (down to a fifth of it).
-    BracketTrial hi = lo;
-    while (lo.growth_rate_per_tbar > 0.0 && lo.ubar > 0.2 * options.ubar_low &&
-           static_cast<int>(out.trials.size()) < options.max_evaluations) {
-      hi = lo;
-      lo = eval(lo.ubar * 0.8);
-    }
-    if (lo.growth_rate_per_tbar > 0.0) return out;
-    return refine_bracket(eval, lo, hi, options, out);
-  }
-  BracketTrial hi = eval(options.ubar_high);
-  while (hi.growth_rate_per_tbar <= 0.0 && static_cast<int>(out.trials.size()) < options.max_evaluations) {
-    lo = hi;
-    hi = eval(hi.ubar * 1.25);
-  }
-  if (hi.growth_rate_per_tbar <= 0.0) return out;
-  return refine_bracket(eval, lo, hi, options, out);
+  return search_flutter_speed(
+      [&](const std::vector<double>& ubars) {
+        std::vector<ResponseEstimate> e;
+        for (double u : ubars) e.push_back(response(u));
+        return e;
+      },
+      options);
 }
 
 }  // namespace flutterlab::analysis

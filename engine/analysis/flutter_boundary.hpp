@@ -57,6 +57,7 @@ struct BracketOptions {
 struct BracketTrial {
   double ubar, growth_rate_per_tbar, frequency_ratio;
   double steps_per_tbar = 0.0;  // ResponseEstimate::steps_per_tbar
+  int round = 0;                // the round of the search it ran in (1, 2, ...)
 };
 
 struct BracketResult {
@@ -64,12 +65,25 @@ struct BracketResult {
   double ubar = 0.0;                 // growth rate zero, interpolated between the last bracket
   double frequency_ratio = 0.0;      // interpolated the same way
   std::vector<BracketTrial> trials;  // every response run, in order
+  int rounds = 0;                    // rounds of (at most two) trials run
 };
 
+/// One round of a flutter search: the responses at the given speeds (one or two), independent of
+/// each other, so a caller may run them side by side; their estimates in the same order.
+using ResponseRound = std::function<std::vector<ResponseEstimate>(const std::vector<double>& ubars)>;
+
 /// The flutter speed by root finding on the damping of responses at trial speeds (the way a CFD
-/// flutter point is found): bracket (ubar_high raised by 25 % steps while stable; ubar_low lowered by
-/// 20 % steps, to a fifth of it, while unstable), then Illinois false position on growth_rate_per_tbar(Ubar).
-/// `response` runs one coupled response at the given Ubar (Theodorsen here, Euler once it lands).
+/// flutter point is found), in rounds of two trials (docs/engine.md, "The flutter search"):
+/// round 1 runs ubar_low and ubar_high; while no trial is unstable the next round runs 1.25 and
+/// 1.25^2 times the highest, while none is stable 0.8 and 0.64 times the lowest (down to a fifth of
+/// ubar_low). Once the growth rate changes sign between two trials, each round runs two speeds
+/// about the zero of the quadratic through the bracket and its nearest other trial, apart by
+/// twice the difference between that zero and the secant's; the search ends when the bracket is
+/// narrower than relative_tolerance, or the two zeros agree to a quarter of it. The speeds a round
+/// runs depend only on the trials before it, so the result does not depend on how a round is run.
+BracketResult search_flutter_speed(const ResponseRound& responses, const BracketOptions& options = {});
+
+/// The same search with the trials of each round run one after another by `response`.
 BracketResult bracket_flutter_speed(const std::function<ResponseEstimate(double ubar)>& response,
                                     const BracketOptions& options = {});
 

@@ -5,14 +5,17 @@
 #include <limits>
 #include <string>
 
+#include "common/number_text.hpp"
 #include "engine/analysis/flutter_boundary.hpp"
 #include "engine/analysis/response_damping.hpp"
 #include "engine/analysis/rom_flutter.hpp"
 #include "engine/analysis/static_divergence.hpp"
 #include "engine/case/case_section.hpp"
+#include "engine/runs/parallel_points.hpp"
 #include "engine/runs/response.hpp"
 #include "engine/simulation/aero_rom_run.hpp"
 #include "engine/simulation/coupled_run.hpp"
+#include "engine/simulation/euler_setup.hpp"
 #include "engine/simulation/table_views.hpp"
 
 namespace flutterlab::runs {
@@ -77,34 +80,65 @@ void add_static_divergence(const simulation::Case& c, const analysis::StaticDive
 }
 
 // Euler: bracketed by coupled responses at trial speeds (root finding on their growth rate), from
-// 0.6 and 1.0 times the case's Ubar.
+// 0.6 and 1.0 times the case's Ubar, in rounds of two trials that run side by side when the run has
+// two threads for tasks (parallel_points.hpp; the same trials and result either way).
 FlutterResult run_flutter_by_responses(const simulation::Case& c, const RunControl& control) {
   analysis::BracketOptions o;
   o.ubar_low = 0.6 * c.speed.ubar;
   o.ubar_high = c.speed.ubar;
   o.relative_tolerance = 2e-3;
-  o.max_evaluations = 12;
-  simulation::SteadyStartCache start;  // the trials differ only in Ubar: one steady start
-  // Progress: trial n of at most max_evaluations (a bracket that closes early jumps to the end),
+  o.max_evaluations = flutter_trials_at_most;
+  // The trials differ only in Ubar: one steady start, solved before the first round so that the
+  // trials of a round only read it.
+  simulation::SteadyStartCache start;
+  {
+    simulation::Case first = c;
+    first.speed.ubar = o.ubar_low;
+    (void)simulation::make_aerodynamic_model(first, simulation::response_flap_mode(first),
+                                             control.part(0.0, 0.01, "steady start"), &start);
+  }
+  ParallelRows* tasks = simulation::case_tasks(c, control);
+  // Progress: trial n of at most max_evaluations (a search that closes early jumps to the end),
   // then the static divergence's two steady solutions in the last few per cent.
-  int trial = 0;
-  const double share = 0.95 / o.max_evaluations;
-  const analysis::BracketResult b = analysis::bracket_flutter_speed(
-      [&](double u) {
-        const RunControl part = control.part(trial * share, (trial + 1) * share,
-                                             "flutter trial " + std::to_string(trial + 1) + " of at most " +
-                                                 std::to_string(o.max_evaluations));
-        ++trial;
-        return response_estimate(c, u, part, &start);
+  int trials_run = 0;
+  const double share = 0.94 / o.max_evaluations;
+  const analysis::BracketResult b = analysis::search_flutter_speed(
+      [&](const std::vector<double>& ubars) {
+        const int n = static_cast<int>(ubars.size());
+        std::vector<analysis::ResponseEstimate> e(ubars.size());
+        const RunControl round =
+            control.part(0.01 + trials_run * share, 0.01 + (trials_run + n) * share, "", false);
+        auto stage = [&](int i) {
+          return "flutter trial " + std::to_string(trials_run + i + 1) + " of at most " +
+                 std::to_string(o.max_evaluations) + " (Ubar " +
+                 general_text(ubars[static_cast<std::size_t>(i)], 6) + ")";
+        };
+        if (task_threads(tasks, n) > 1) {
+          for_points(tasks, n, round, stage, [&](int i, const RunControl& part) {
+            simulation::SteadyStartCache own = start;  // a copy: no trial writes what another reads
+            e[static_cast<std::size_t>(i)] =
+                response_estimate(c, ubars[static_cast<std::size_t>(i)], part, &own);
+          });
+        } else {
+          for (int i = 0; i < n; ++i) {
+            simulation::SteadyStartCache own = start;
+            e[static_cast<std::size_t>(i)] = response_estimate(
+                c, ubars[static_cast<std::size_t>(i)],
+                round.part(static_cast<double>(i) / n, static_cast<double>(i + 1) / n, stage(i)), &own);
+          }
+        }
+        trials_run += n;
+        return e;
       },
       o);
   FlutterResult r;
   r.point = flutter_point(c, b.found, b.ubar, b.frequency_ratio);
   simulation::ResultTable t;
   t.name = "trials";
-  t.columns = {"ubar", "growth_rate_per_tbar", "frequency_ratio", "steps_per_tbar"};
+  t.columns = {"ubar", "growth_rate_per_tbar", "frequency_ratio", "steps_per_tbar", "round"};
   for (const analysis::BracketTrial& x : b.trials)
-    t.rows.push_back({x.ubar, x.growth_rate_per_tbar, x.frequency_ratio, x.steps_per_tbar});
+    t.rows.push_back(
+        {x.ubar, x.growth_rate_per_tbar, x.frequency_ratio, x.steps_per_tbar, static_cast<double>(x.round)});
   using simulation::axis;
   t.views = {simulation::plot_view("Growth rate of the trial responses against Ubar",
                                    axis("ubar", "Ubar = U / (b ω_α)"),

@@ -8,6 +8,9 @@
 #include "engine/simulation/coupled_run.hpp"
 
 namespace flutterlab::runs {
+/// The most trial responses of an Euler flutter search (analysis::BracketOptions::max_evaluations).
+inline constexpr int flutter_trials_at_most = 12;
+
 FlutterResult run_flutter(const simulation::Case& c, const RunControl& control);
 
 /// A response of the case at a trial Ubar (kind response through the coupled loop) reduced to its

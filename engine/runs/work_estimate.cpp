@@ -11,6 +11,7 @@
 #include "engine/flow/euler_solver.hpp"
 #include "engine/mesh/deformation.hpp"
 #include "engine/runs/closed_loop.hpp"
+#include "engine/runs/flutter.hpp"
 #include "engine/runs/flutter_sweep.hpp"
 #include "engine/runs/response.hpp"
 #include "engine/runs/suppression_map.hpp"
@@ -44,7 +45,6 @@ double iteration_stages(const simulation::Case& c) {
   }
   return stages;
 }
-constexpr int flutter_trials = 12;  // run_flutter_by_responses: BracketOptions::max_evaluations
 
 const std::vector<std::string> mesh_fields = {"mesh.preset", "mesh.ni", "mesh.nj"};
 
@@ -210,10 +210,10 @@ void add_flutter(const Case& c, ExplicitStepBound& bound, WorkEstimate& e) {
   Case trial = c;
   trial.kind = CaseKind::response;
   if (c.numerics.scheme == TimeScheme::dual_time) {
-    for (int k = 0; k < flutter_trials; ++k) add_coupled_run(trial, false, bound, e);
+    for (int k = 0; k < flutter_trials_at_most; ++k) add_coupled_run(trial, false, bound, e);
   } else {
     double u = 0.6 * c.speed.ubar;
-    for (int k = 0; k < flutter_trials; ++k) {
+    for (int k = 0; k < flutter_trials_at_most; ++k) {
       trial.speed.ubar = u;
       add_coupled_run(trial, false, bound, e);
       u = k == 0 ? c.speed.ubar : 1.25 * u;

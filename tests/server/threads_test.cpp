@@ -81,6 +81,23 @@ TEST(Threads, AFullEulerFlutterSweepGivesTheSameResultDocumentWithItsPointsSideB
   EXPECT_EQ(result_text_on_tasks(doc, 2), one);
 }
 
+// A full-Euler flutter search runs its trials in rounds of two, side by side on two task threads:
+// the same trials and the same result document as one after another.
+TEST(Threads, AFullEulerFlutterSearchGivesTheSameResultDocumentWithItsTrialsSideBySide) {
+  const json doc = {{"preset", "open_loop_64a006"},
+                    {"overrides",
+                     {{"kind", "flutter"},
+                      {"flow.aero_model", "euler"},
+                      {"mesh.preset", "coarse"},
+                      {"speed.ubar", 3.0},
+                      {"timeline.tbar_end", 4},
+                      {"numerics.steps_per_tbar", 16}}}};
+  const std::string one = result_text_on_tasks(doc, 1);
+  ASSERT_NE(one.find("\"trials\""), std::string::npos);
+  ASSERT_NE(one.find("\"flutter_found\":true"), std::string::npos);
+  EXPECT_EQ(result_text_on_tasks(doc, 2), one);
+}
+
 TEST(Threads, AFullEulerSuppressionMapGivesTheSameResultDocumentWithItsRunsSideBySide) {
   // Three runs: the first alone (it solves the shared steady start), then two side by side.
   const json doc = {{"preset", "fig4"},

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <variant>
 
 #include "engine/analysis/damping.hpp"
@@ -174,11 +175,86 @@ TEST(BracketFlutterSpeed, LowersAnUnstableLowEndAndRaisesAStableHighEnd) {
   const an::BracketResult below = an::bracket_flutter_speed(linear(1.1), o);
   ASSERT_TRUE(below.found);
   EXPECT_NEAR(below.ubar, 1.1, 1e-9);
-  EXPECT_LT(below.trials[1].ubar, below.trials[0].ubar);
+  EXPECT_LT(below.trials[2].ubar, o.ubar_low);  // round 2 lowers
   const an::BracketResult above = an::bracket_flutter_speed(linear(3.4), o);
   ASSERT_TRUE(above.found);
   EXPECT_NEAR(above.ubar, 3.4, 1e-9);
+  EXPECT_GT(above.trials[2].ubar, o.ubar_high);                   // round 2 raises
   EXPECT_FALSE(an::bracket_flutter_speed(linear(0.1), o).found);  // below a fifth of ubar_low
+}
+
+// The class of growth-rate curves a flutter search meets: increasing through the flutter speed,
+// straight, convex, concave, flat before a steep rise (the hump mode of the 64A006, whose growth
+// rate is -0.076 at Ubar 1.8 and 1.94 and crosses at 2.50), generated with random flutter speeds
+// and starting brackets below, about and above them. Every search finds the zero to its tolerance
+// in rounds of at most two trials, within its budget, and with noisy growth rates to the noise over
+// the slope; a search that starts bracketed ends in at most 4 rounds (the 64A006 at M 0.85 takes 3).
+TEST(BracketFlutterSpeed, FindsTheZeroOfGeneratedGrowthCurvesInRoundsOfTwo) {
+  std::mt19937 random(20261224);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int bracketed_searches = 0, most_rounds_bracketed = 0;
+  for (int n = 0; n < 600; ++n) {
+    const double root = 0.5 + 4.0 * unit(random);
+    const int shape = n % 5;
+    const double slope = 0.05 + 0.5 * unit(random), bend = 0.1 + 2.0 * unit(random),
+                 rise = 4.0 + 8.0 * unit(random);
+    auto g = [&](double u) {
+      const double x = u / root - 1.0;
+      switch (shape) {
+        case 0:
+          return slope * x;
+        case 1:
+          return slope * std::expm1(bend * x) / bend;  // convex
+        case 2:
+          return slope * (x - 0.4 * bend * x * x * (x > 0 ? 1 : -1));  // concave above
+        case 3:
+          return slope * std::tanh(3.0 * x);  // levels off both ways
+        default:
+          return slope * (std::exp(rise * x) - 1.0) / rise - 0.02 * slope;  // flat, then steep
+      }
+    };
+    // The zero of shape 4 is off root by the constant: find it by bisection.
+    double zero = root;
+    if (shape == 4) {
+      double a = 0.5 * root, b = 2.0 * root;
+      for (int i = 0; i < 200; ++i) (g(0.5 * (a + b)) > 0 ? b : a) = 0.5 * (a + b);
+      zero = 0.5 * (a + b);
+    }
+    // Every fourth search fits its growth rates with noise (as a short record's fit has: a few
+    // 1e-3 per tbar) of at most `noise`; its zero is then good to the noise over the slope.
+    const double noise = n % 4 == 3 ? 1e-3 * slope : 0.0;
+    const double slope_at_zero = (g(zero * (1 + 1e-6)) - g(zero * (1 - 1e-6))) / (2e-6 * zero);
+    an::BracketOptions o;
+    o.ubar_high = zero * (0.5 + 1.5 * unit(random));
+    o.ubar_low = 0.6 * o.ubar_high;
+    o.relative_tolerance = n % 2 == 0 ? 2e-3 : 1e-4;
+    o.max_evaluations = 12;
+    std::vector<std::size_t> round_sizes;
+    const an::BracketResult b = an::search_flutter_speed(
+        [&](const std::vector<double>& ubars) {
+          round_sizes.push_back(ubars.size());
+          std::vector<an::ResponseEstimate> e;
+          for (double u : ubars) e.push_back({g(u) + noise * std::sin(1e4 * u), 0.5 + 0.1 * u, 1.0});
+          return e;
+        },
+        o);
+    SCOPED_TRACE("shape " + std::to_string(shape) + ", zero " + std::to_string(zero) + ", ubar_high " +
+                 std::to_string(o.ubar_high));
+    ASSERT_TRUE(b.found);
+    const double allowed = o.relative_tolerance * zero + 3.0 * noise / slope_at_zero;
+    EXPECT_NEAR(b.ubar, zero, allowed);
+    EXPECT_NEAR(b.frequency_ratio, 0.5 + 0.1 * b.ubar, 1e-12);
+    EXPECT_LE(b.trials.size(), 12u);
+    EXPECT_EQ(b.rounds, static_cast<int>(round_sizes.size()));
+    for (std::size_t k : round_sizes) EXPECT_LE(k, 2u);
+    for (const an::BracketTrial& t : b.trials) EXPECT_GE(t.round, 1);
+    if (o.ubar_low < zero && zero < o.ubar_high && o.relative_tolerance > 1e-3 && noise == 0.0) {
+      ++bracketed_searches;
+      most_rounds_bracketed = std::max(most_rounds_bracketed, b.rounds);
+    }
+  }
+  EXPECT_GT(bracketed_searches, 30);
+  EXPECT_LE(most_rounds_bracketed, 4);
 }
 
 TEST(FlutterKind, LockedFlapGivesTheTwoDofFlutterPointInBothDomains) {
