@@ -197,8 +197,11 @@ BracketResult search_flutter_speed(const ResponseRound& responses, const Bracket
     }
     // Only the cubic's estimate (two comparisons) may end the search short of a narrow bracket: the
     // quadratic and the secant can agree by chance when the curve bends both ways.
-    const bool estimate_may_end = below != nullptr && above != nullptr;
+    // And only within a few tolerances: from trials far apart the two quadratics can agree while
+    // the cubic is off by more than their difference (the 64A006 from Ubar 2.8: a bracket of 29
+    // tolerances, the quadratics within 0.25, the cubic 0.8 tolerances off).
     const double tolerance = options.relative_tolerance * hi.ubar;
+    const bool estimate_may_end = below != nullptr && above != nullptr && width <= 16.0 * tolerance;
     if (width <= tolerance || (estimate_may_end && error <= 0.25 * tolerance) || !room()) {
       const double w = (zero - lo.ubar) / width;
       out.found = true;
