@@ -87,8 +87,9 @@ void EulerSolver::check_state(const std::string& when) const {
                         std::to_string(n % ni) + ", j " + std::to_string(n / ni) + ", x " +
                         general_text(x_[n].x(), 6) + ", y " + general_text(x_[n].y(), 6) + "): density " +
                         general_text(U_[n][0], 6) + ", pressure " + general_text(pressure(U_[n]), 6) +
-                        "; try a smaller numerics.cfl or fewer numerics.multigrid_levels (3 on meshes of 512 "
-                        "or more nodes around: docs/engine.md, Multigrid)");
+                        "; try a smaller numerics.cfl, fewer numerics.multigrid_levels (3 on meshes of 512 "
+                        "or more nodes around: docs/engine.md, Multigrid), a finer mesh or more shock "
+                        "dissipation (numerics.k2 1)");
 }
 
 // The far-field state of a compressible point vortex of circulation Gamma = V c Cl / 2 at the

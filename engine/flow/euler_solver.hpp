@@ -94,7 +94,23 @@ struct SteadyResult {
   double residual_drop_orders = 0.0;  // log10(first / last) of the RMS density residual
   bool converged = false;
   std::vector<std::pair<int, double>> history;  // (iteration, RMS density residual)
+  // Restarts after a divergence (solve_steady): how many, the iteration the first attempt diverged
+  // in, and the ramp the converging attempt used. history and the counts above are its own.
+  int restarts = 0;
+  int diverged_at_iteration = 0;
+  double restart_cfl_start = 0.0;
+  int restart_ramp_iterations = 0;
+  int restart_levels = 0;  // grid levels of the converging attempt, the fine one included
 };
+
+/// The Courant-number ramps solve_steady tries, one after another, when a steady solve without a
+/// ramp diverges (docs/engine.md, "A steady start that diverges").
+struct SteadyRestart {
+  double cfl_start;
+  int ramp_iterations;
+  int coarse_levels;  // the multigrid's coarse levels used, at most (-1: all)
+};
+inline constexpr SteadyRestart steady_restarts[] = {{2.0, 20, -1}, {1.0, 50, -1}, {1.0, 50, 1}, {1.0, 50, 0}};
 
 struct StageInfo {
   int stage;                  // 1..5
@@ -180,6 +196,10 @@ class EulerSolver {
   void set_pose(const SectionPose& pose);
 
   // --- steady ---
+  /// Steady iterations from the current flow until controls' drop or max_iterations. A solve
+  /// without a Courant-number ramp (controls.cfl_ramp_iterations 0) that diverges starts again from
+  /// the same flow with each ramp of steady_restarts in turn; the result says so (restarts). Throws
+  /// DivergenceError when every attempt diverges.
   SteadyResult solve_steady(const SteadyControls& controls, const RunControl& control);
   /// One steady iteration (local time steps, residual smoothing); returns the RMS density residual.
   double steady_iteration();
@@ -222,7 +242,10 @@ class EulerSolver {
                         const SectionPose& pose) const;
   void update_farfield_vortex();
   PseudoTimeProblem steady_problem() const;
-  double steady_cfl_ = 0.0;  // the steady iterations' Courant number now (0: options_.cfl)
+  SteadyResult iterate_steady(const SteadyControls& controls, const RunControl& control);
+  int steady_iterations_done_ = 0;  // of the steady attempt running or last run
+  int steady_coarse_levels_ = -1;   // coarse levels a steady iteration uses (-1: all)
+  double steady_cfl_ = 0.0;         // the steady iterations' Courant number now (0: options_.cfl)
 
   geometry::Airfoil airfoil_;
   mesh::OMesh mesh_;

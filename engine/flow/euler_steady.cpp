@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/number_text.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/flow/euler_solver.hpp"
 
@@ -28,13 +29,64 @@ double EulerSolver::steady_iteration() {
   const double rms = pseudo_time_step(U_, fine, scratch_);
   if (!coarse_.empty()) {
     pseudo_time_residual(U_, fine, res_, L_);
-    coarse_.correct(L_, U_, {}, coarse_.size());
+    const std::size_t depth = steady_coarse_levels_ < 0
+                                  ? coarse_.size()
+                                  : std::min(coarse_.size(), static_cast<std::size_t>(steady_coarse_levels_));
+    if (depth > 0) coarse_.correct(L_, U_, {}, depth);
   }
   return rms;
 }
 
 SteadyResult EulerSolver::solve_steady(const SteadyControls& c, const RunControl& control) {
+  if (c.cfl_ramp_iterations > 0) return iterate_steady(c, control);
+  // The impulsive start of a strongly pitched or deflected section (the 64A006 at M 0.85 with 6 deg
+  // of pitch) can diverge in the first iterations at the full Courant number: start again from the
+  // same flow with the Courant number ramped up.
+  const FlowSnapshot entry = snapshot();
+  try {
+    return iterate_steady(c, control);
+  } catch (const DivergenceError& first) {
+    const int diverged_at = steady_iterations_done_;
+    std::string tried;
+    int attempts = 0;
+    for (const SteadyRestart& x : steady_restarts) {
+      if (x.coarse_levels >= 0 && static_cast<std::size_t>(x.coarse_levels) >= coarse_.size())
+        continue;  // no fewer levels than the first attempt had
+      restore(entry);
+      ++attempts;
+      SteadyControls ramped = c;
+      ramped.cfl_start = x.cfl_start;
+      ramped.cfl_ramp_iterations = x.ramp_iterations;
+      struct LevelsInUse {  // the attempt's levels, back to all however it ends
+        int& levels;
+        ~LevelsInUse() { levels = -1; }
+      } in_use{steady_coarse_levels_};
+      steady_coarse_levels_ = x.coarse_levels;
+      try {
+        SteadyResult r = iterate_steady(ramped, control);
+        r.restarts = attempts;
+        r.restart_levels = 1 + (x.coarse_levels < 0 ? static_cast<int>(coarse_.size()) : x.coarse_levels);
+        r.diverged_at_iteration = diverged_at;
+        r.restart_cfl_start = x.cfl_start;
+        r.restart_ramp_iterations = x.ramp_iterations;
+        return r;
+      } catch (const DivergenceError&) {
+        tried += (tried.empty() ? "" : ", ") + std::string("from ") + general_text(x.cfl_start, 6) +
+                 " over " + std::to_string(x.ramp_iterations) + " iterations" +
+                 (x.coarse_levels < 0    ? std::string()
+                  : x.coarse_levels == 0 ? std::string(" on the fine grid alone")
+                                         : " on " + std::to_string(x.coarse_levels + 1) + " grid levels");
+      }
+    }
+    restore(entry);
+    throw DivergenceError(std::string(first.what()) +
+                          " (and again from the same start with the Courant number ramped " + tried + ")");
+  }
+}
+
+SteadyResult EulerSolver::iterate_steady(const SteadyControls& c, const RunControl& control) {
   SteadyResult r;
+  steady_iterations_done_ = 0;
   double first = 0.0, previous = 0.0;
   for (int it = 1; it <= c.max_iterations; ++it) {
     control.check_cancelled();
@@ -43,6 +95,7 @@ SteadyResult EulerSolver::solve_steady(const SteadyControls& c, const RunControl
                                                         (it - 1) / c.cfl_ramp_iterations
                                               : 0.0;
     const double rms = steady_iteration();
+    steady_iterations_done_ = it;
     if (it == 1) first = rms;
     if (it > 1 && rms > previous) ++r.growing;
     previous = rms;

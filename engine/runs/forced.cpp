@@ -127,6 +127,7 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
   r.start_residual_drop_orders = start.residual_drop_orders;
   inner.record(r.inner, r.notes);
   r.notes.push_back("forced runs: history tbar is time in cycles of the motion; cm is about the pitch axis");
+  if (auto note = simulation::steady_restart_note(start, "the steady start")) r.notes.push_back(*note);
   if (auto note = simulation::steady_start_shortfall_note(start)) r.notes.push_back(*note);
   r.history = std::move(h);
   r.field = flow_field(solver, c.flow.mach);  // the flow at the end of the last cycle

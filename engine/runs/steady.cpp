@@ -57,6 +57,7 @@ SteadyResult run_steady(const Case& c, const RunControl& control) {
   ct.views[0].y[0].log = true;
   r.tables.push_back(std::move(ct));
   r.field = flow_field(solver, c.flow.mach);
+  if (auto note = simulation::steady_restart_note(s, "the steady solution")) r.notes.push_back(*note);
   if (auto note = simulation::steady_shortfall_note(s, "the density residual")) r.notes.push_back(*note);
   if (std::isnan(shocks.upper) && std::isnan(shocks.lower) && c.flow.mach > 0.7)
     r.notes.push_back("no shock found on either surface");

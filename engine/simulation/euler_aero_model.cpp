@@ -108,6 +108,7 @@ class EulerAeroModel final : public AerodynamicModel {
   structure::AeroCoefficients loads() const override { return loads_; }
   void record_convergence(ModelReport& report, std::vector<std::string>& notes) const override {
     tally_.record(report.inner, notes);
+    if (auto note = steady_restart_note(start_convergence_, "the steady start")) notes.push_back(*note);
     if (auto note = steady_start_shortfall_note(start_convergence_)) notes.push_back(*note);
   }
   bool shock_positions(double& upper, double& lower) const override {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/number_text.hpp"
 #include "engine/case/case_mesh.hpp"
 #include "engine/core/types.hpp"
 
@@ -47,6 +48,17 @@ std::optional<std::string> steady_shortfall_note(const flow::SteadyResult& s, st
   if (s.converged) return std::nullopt;
   return std::string(what) + " fell " + std::to_string(s.residual_drop_orders) + " orders in " +
          std::to_string(s.iterations) + " iterations, short of numerics.residual_drop_orders";
+}
+
+std::optional<std::string> steady_restart_note(const flow::SteadyResult& s, std::string_view what) {
+  if (s.restarts == 0) return std::nullopt;
+  return std::string(what) + " diverged in iteration " + std::to_string(s.diverged_at_iteration) +
+         " at numerics.cfl from the start and was solved again from the same start with the Courant number "
+         "ramped from " +
+         general_text(s.restart_cfl_start, 6) + " over its first " +
+         std::to_string(s.restart_ramp_iterations) + " iterations, on " + std::to_string(s.restart_levels) +
+         " grid level" + (s.restart_levels == 1 ? "" : "s") + " (" + std::to_string(s.iterations) +
+         " iterations)";
 }
 
 std::optional<std::string> steady_start_shortfall_note(const flow::SteadyResult& start) {

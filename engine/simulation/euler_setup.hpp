@@ -46,6 +46,9 @@ int dual_time_multigrid_levels(const NumericsSpec& numerics);
 /// "the density residual" for kind steady, "the steady start's density residual" for the start of
 /// an unsteady run); none when it converged.
 std::optional<std::string> steady_shortfall_note(const flow::SteadyResult& s, std::string_view what);
+/// The note of a steady solve that diverged at numerics.cfl and converged when started again with
+/// the Courant number ramped up (flow::EulerSolver::solve_steady); none when it did not restart.
+std::optional<std::string> steady_restart_note(const flow::SteadyResult& s, std::string_view what);
 /// The same for the steady start of an unsteady run (its drop capped at 6 orders).
 std::optional<std::string> steady_start_shortfall_note(const flow::SteadyResult& start);
 /// Dual time's inner iterations: numerics.subiterations (the cap) and numerics.subiteration_drop_orders.
