@@ -100,7 +100,8 @@ struct SteadyResult {
   int diverged_at_iteration = 0;
   double restart_cfl_start = 0.0;
   int restart_ramp_iterations = 0;
-  int restart_levels = 0;  // grid levels of the converging attempt, the fine one included
+  int restart_levels = 0;    // grid levels of the converging attempt, the fine one included
+  double restart_cfl = 0.0;  // the Courant number it ramped to (0: numerics.cfl)
 };
 
 /// The Courant-number ramps solve_steady tries, one after another, when a steady solve without a
@@ -109,8 +110,10 @@ struct SteadyRestart {
   double cfl_start;
   int ramp_iterations;
   int coarse_levels;  // the multigrid's coarse levels used, at most (-1: all)
+  double cfl;         // the Courant number ramped to (0: the solver's, numerics.cfl)
 };
-inline constexpr SteadyRestart steady_restarts[] = {{2.0, 20, -1}, {1.0, 50, -1}, {1.0, 50, 1}, {1.0, 50, 0}};
+inline constexpr SteadyRestart steady_restarts[] = {
+    {2.0, 20, -1, 0.0}, {1.0, 50, -1, 0.0}, {1.0, 50, 1, 0.0}, {1.0, 50, 0, default_cfl_single_grid}};
 
 struct StageInfo {
   int stage;                  // 1..5
@@ -245,6 +248,7 @@ class EulerSolver {
   SteadyResult iterate_steady(const SteadyControls& controls, const RunControl& control);
   int steady_iterations_done_ = 0;  // of the steady attempt running or last run
   int steady_coarse_levels_ = -1;   // coarse levels a steady iteration uses (-1: all)
+  double steady_cfl_limit_ = 0.0;   // the steady Courant number after its ramp (0: options_.cfl)
   double steady_cfl_ = 0.0;         // the steady iterations' Courant number now (0: options_.cfl)
 
   geometry::Airfoil airfoil_;

@@ -57,11 +57,17 @@ SteadyResult EulerSolver::solve_steady(const SteadyControls& c, const RunControl
       SteadyControls ramped = c;
       ramped.cfl_start = x.cfl_start;
       ramped.cfl_ramp_iterations = x.ramp_iterations;
-      struct LevelsInUse {  // the attempt's levels, back to all however it ends
+      struct AttemptSettings {  // the attempt's levels and Courant number, back to the solver's however it
+                                // ends
         int& levels;
-        ~LevelsInUse() { levels = -1; }
-      } in_use{steady_coarse_levels_};
+        double& cfl;
+        ~AttemptSettings() {
+          levels = -1;
+          cfl = 0.0;
+        }
+      } in_use{steady_coarse_levels_, steady_cfl_limit_};
       steady_coarse_levels_ = x.coarse_levels;
+      steady_cfl_limit_ = x.cfl > 0.0 ? std::min(x.cfl, options_.cfl) : 0.0;
       try {
         SteadyResult r = iterate_steady(ramped, control);
         r.restarts = attempts;
@@ -69,12 +75,13 @@ SteadyResult EulerSolver::solve_steady(const SteadyControls& c, const RunControl
         r.diverged_at_iteration = diverged_at;
         r.restart_cfl_start = x.cfl_start;
         r.restart_ramp_iterations = x.ramp_iterations;
+        r.restart_cfl = steady_cfl_limit_;
         return r;
       } catch (const DivergenceError&) {
         tried += (tried.empty() ? "" : ", ") + std::string("from ") + general_text(x.cfl_start, 6) +
                  " over " + std::to_string(x.ramp_iterations) + " iterations" +
                  (x.coarse_levels < 0    ? std::string()
-                  : x.coarse_levels == 0 ? std::string(" on the fine grid alone")
+                  : x.coarse_levels == 0 ? " on the fine grid alone, to " + general_text(x.cfl, 6)
                                          : " on " + std::to_string(x.coarse_levels + 1) + " grid levels");
       }
     }
@@ -90,10 +97,11 @@ SteadyResult EulerSolver::iterate_steady(const SteadyControls& c, const RunContr
   double first = 0.0, previous = 0.0;
   for (int it = 1; it <= c.max_iterations; ++it) {
     control.check_cancelled();
-    steady_cfl_ = it <= c.cfl_ramp_iterations ? std::min(options_.cfl, c.cfl_start) +
-                                                    (options_.cfl - std::min(options_.cfl, c.cfl_start)) *
-                                                        (it - 1) / c.cfl_ramp_iterations
-                                              : 0.0;
+    const double cfl = steady_cfl_limit_ > 0.0 ? steady_cfl_limit_ : options_.cfl;
+    steady_cfl_ = it <= c.cfl_ramp_iterations
+                      ? std::min(cfl, c.cfl_start) +
+                            (cfl - std::min(cfl, c.cfl_start)) * (it - 1) / c.cfl_ramp_iterations
+                      : steady_cfl_limit_;
     const double rms = steady_iteration();
     steady_iterations_done_ = it;
     if (it == 1) first = rms;
