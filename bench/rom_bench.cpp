@@ -3,8 +3,9 @@
 // identification with its runs on one thread and on two (RunControl::tasks; the same model), a
 // flutter point with the stored model, fig4 with euler_rom, a suppression map of 8 points x 50
 // learning seeds with euler_rom; with --euler also fig4 and the 64A006 flutter point with full
-// Euler; with --sweep a flutter sweep over 10 Mach numbers with euler_rom, identifications included,
-// on two task threads. Medians of --runs runs (wall clock) where a run is short.
+// Euler (its trials one by one, then two side by side on two threads); with --sweep a flutter sweep over 10
+// Mach numbers with euler_rom, identifications included, on two task threads. Medians of --runs runs (wall
+// clock) where a run is short.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -124,8 +125,17 @@ int main(int argc, char** argv) {
     flutter.timeline.tbar_end = 6.0;
     const double t_ef =
         median_seconds(1, [&] { stored = runs::run_case(simulation::ValidatedCase::validate(flutter)); });
-    std::printf("%-52s %9.3f s   (Ubar %.4f)\n", "flutter with full Euler", t_ef,
-                stored.number("flutter_ubar"));
+    std::printf("%-52s %9.3f s   (Ubar %.6f, %.0f trials)\n", "flutter with full Euler, trials one by one",
+                t_ef, stored.number("flutter_ubar"), static_cast<double>(stored.tables.front().rows.size()));
+    RunControl two;
+    two.tasks = &two_threads;
+    simulation::RunResult side;
+    const double t_ef2 =
+        median_seconds(1, [&] { side = runs::run_case(simulation::ValidatedCase::validate(flutter), two); });
+    std::printf("%-52s %9.3f s   (Ubar %.6f, %s; %.2fx)\n", "the same, two trials side by side", t_ef2,
+                side.number("flutter_ubar"),
+                side.number("flutter_ubar") == stored.number("flutter_ubar") ? "the same bits" : "DIFFERENT",
+                t_ef / t_ef2);
   }
   return 0;
 }

@@ -30,7 +30,9 @@ StaticDivergence euler_static_divergence(const simulation::Case& c, const RunCon
     s.flow.alpha_deg = c.flow.alpha_deg + (side == 0 ? -step_deg : step_deg);
     flow::EulerSolver solver(airfoil, simulation::euler_mesh_options(s),
                              simulation::euler_solver_options(s, x_ea, control));
-    converged = solver.solve_steady(simulation::euler_steady_controls(s), control).converged && converged;
+    // Each solution its half of the part, so the fraction only grows.
+    const RunControl half = control.part(0.5 * side, 0.5 * (side + 1), "");
+    converged = solver.solve_steady(simulation::euler_steady_controls(s), half).converged && converged;
     const flow::SectionLoads l = solver.loads();
     cl[side] = l.cl;
     cm_ea[side] = l.cm_ea;

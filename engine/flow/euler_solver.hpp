@@ -246,10 +246,11 @@ class EulerSolver {
   void update_farfield_vortex();
   PseudoTimeProblem steady_problem() const;
   SteadyResult iterate_steady(const SteadyControls& controls, const RunControl& control);
-  int steady_iterations_done_ = 0;  // of the steady attempt running or last run
-  int steady_coarse_levels_ = -1;   // coarse levels a steady iteration uses (-1: all)
-  double steady_cfl_limit_ = 0.0;   // the steady Courant number after its ramp (0: options_.cfl)
-  double steady_cfl_ = 0.0;         // the steady iterations' Courant number now (0: options_.cfl)
+  int steady_iterations_done_ = 0;      // of the steady attempt running or last run
+  int steady_coarse_levels_ = -1;       // coarse levels a steady iteration uses (-1: all)
+  double steady_cfl_limit_ = 0.0;       // the steady Courant number after its ramp (0: options_.cfl)
+  double steady_progress_floor_ = 0.0;  // the fraction a steady solve's attempts have reported
+  double steady_cfl_ = 0.0;             // the steady iterations' Courant number now (0: options_.cfl)
 
   geometry::Airfoil airfoil_;
   mesh::OMesh mesh_;

@@ -38,6 +38,7 @@ double EulerSolver::steady_iteration() {
 }
 
 SteadyResult EulerSolver::solve_steady(const SteadyControls& c, const RunControl& control) {
+  steady_progress_floor_ = 0.0;
   if (c.cfl_ramp_iterations > 0) return iterate_steady(c, control);
   // The impulsive start of a strongly pitched or deflected section (the 64A006 at M 0.85 with 6 deg
   // of pitch) can diverge in the first iterations at the full Courant number: start again from the
@@ -115,9 +116,12 @@ SteadyResult EulerSolver::iterate_steady(const SteadyControls& c, const RunContr
       Progress p;
       p.stage = "steady";
       p.iteration = it;
-      p.fraction = std::clamp(std::max(static_cast<double>(it) / c.max_iterations,
-                                       r.residual_drop_orders / c.residual_drop_orders),
-                              0.0, 1.0);
+      // A restarted solve's progress continues from where the diverged attempt's had reached.
+      p.fraction =
+          std::clamp(std::max({static_cast<double>(it) / c.max_iterations,
+                               r.residual_drop_orders / c.residual_drop_orders, steady_progress_floor_}),
+                     0.0, 1.0);
+      steady_progress_floor_ = p.fraction;
       control.report(p);
     }
     if (r.residual_drop_orders >= c.residual_drop_orders || rms == 0.0) {

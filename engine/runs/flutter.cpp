@@ -161,6 +161,7 @@ FlutterResult run_flutter_by_responses(const simulation::Case& c, const RunContr
                       "numerics.min_steps_per_cycle steps per cycle.");
   add_static_divergence(c, analysis::euler_static_divergence(c, control.part(0.95, 1.0, "static divergence")),
                         r);
+  control.report({1.0, "flutter", std::numeric_limits<double>::quiet_NaN(), -1});
   return r;
 }
 }  // namespace

@@ -225,10 +225,14 @@ TEST(FaultInjection, AnEmptyOrDamagedDatabaseIsRefusedAtStartAndANewFolderStarts
                       .c_str());
     const std::string out = serve_output(data, rc);
     EXPECT_NE(rc, 0) << kind << ": " << out;
-    if (kind != "empty") EXPECT_NE(out.find("cannot be used"), std::string::npos) << kind << ": " << out;
+    if (kind != "empty") {
+      EXPECT_NE(out.find("cannot be used"), std::string::npos) << kind << ": " << out;
+    }
     EXPECT_NE(out.find(db.string()), std::string::npos) << kind << ": the message names the file: " << out;
-    if (kind == "empty") EXPECT_NE(out.find("empty"), std::string::npos) << out;
-    if (kind == "empty") EXPECT_EQ(fs::file_size(db), 0u) << "the refused file is left as it was";
+    if (kind == "empty") {
+      EXPECT_NE(out.find("empty"), std::string::npos) << out;
+      EXPECT_EQ(fs::file_size(db), 0u) << "the refused file is left as it was";
+    }
   }
   // A new folder starts with a new store.
   {

@@ -156,10 +156,13 @@ class HostileClient : public ::testing::Test {
       ++tried_;
       EXPECT_EQ(a.status, p.status) << p.name << ": " << a.head.substr(0, 200) << " "
                                     << a.body.substr(0, 300);
-      if (!p.field.empty() && a.problem.is_object())
+      if (!p.field.empty() && a.problem.is_object()) {
         EXPECT_EQ(a.problem.value("field", std::string("?")), p.field)
             << p.name << ": " << a.body.substr(0, 300);
-      if (a.status >= 400) EXPECT_TRUE(a.problem.is_object()) << p.name << " answered no problem document";
+      }
+      if (a.status >= 400) {
+        EXPECT_TRUE(a.problem.is_object()) << p.name << " answered no problem document";
+      }
       ASSERT_TRUE(server_->alive()) << p.name << " ended the server";
       EXPECT_EQ(jobs_held(), before) << p.name << " queued something";
     }
@@ -457,7 +460,9 @@ TEST_F(HostileClient, TheEventStreamCapHoldsAndHealthAnswersWhileItIsReached) {
   for (int i = 0; i < 50; ++i) {
     const Answer h = raw(server_->port(), request("GET", "/v1/health"), 5);
     EXPECT_EQ(h.status, 200);
-    if (i == 0) EXPECT_EQ(h.problem["connections"]["event_streams"], 8) << h.body;
+    if (i == 0) {
+      EXPECT_EQ(h.problem["connections"]["event_streams"], 8) << h.body;
+    }
     health_ms.push_back(h.seconds * 1000);
   }
   std::sort(health_ms.begin(), health_ms.end());

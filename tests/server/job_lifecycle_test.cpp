@@ -236,7 +236,7 @@ TEST(JobLifecycle, ALabelIsStoredShownAndFiltersTheListButIsNotPartOfTheCase) {
   const json done = wait_for_job(c, a["id"], is_terminal_state);
   const auto again = post_json(c, "/v1/jobs", short_case(0.5));
   EXPECT_EQ(body_json(again)["input_hash"], done["input_hash"]);
-  for (const json bad : {json(""), json(7), json(std::string(201, 'x')), json("tab\there")}) {
+  for (const json& bad : {json(""), json(7), json(std::string(201, 'x')), json("tab\there")}) {
     json doc = short_case(0.5);
     doc["label"] = bad;
     const auto r = post_json(c, "/v1/jobs", doc);

@@ -68,8 +68,8 @@ TEST(StrictJson, NumbersBeyondADoubleAreRefusedNamingTheField) {
 }
 
 TEST(StrictJson, BytesAfterTheDocumentAreRefusedANulIncluded) {
-  for (const std::string text : {std::string("{}\0{\"kind\":1}", 12), std::string("{}\0", 3),
-                                 std::string("{} {}"), std::string("{}x"), std::string("{\"a\":\"\0\"}", 9)})
+  for (const std::string& text : {std::string("{}\0{\"kind\":1}", 12), std::string("{}\0", 3),
+                                  std::string("{} {}"), std::string("{}x"), std::string("{\"a\":\"\0\"}", 9)})
     EXPECT_THROW(parse_strict_json(text), MalformedDocument) << json(text).dump();
 }
 

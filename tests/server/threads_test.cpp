@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -96,6 +97,40 @@ TEST(Threads, AFullEulerFlutterSearchGivesTheSameResultDocumentWithItsTrialsSide
   ASSERT_NE(one.find("\"trials\""), std::string::npos);
   ASSERT_NE(one.find("\"flutter_found\":true"), std::string::npos);
   EXPECT_EQ(result_text_on_tasks(doc, 2), one);
+}
+
+// The progress of a flutter search with its trials side by side only grows, names the trials and
+// their speeds, and ends at 1.
+TEST(Threads, AFlutterSearchWithItsTrialsSideBySideReportsGrowingProgress) {
+  const json doc = {{"preset", "open_loop_64a006"},
+                    {"overrides",
+                     {{"kind", "flutter"},
+                      {"flow.aero_model", "euler"},
+                      {"mesh.preset", "coarse"},
+                      {"speed.ubar", 3.0},
+                      {"timeline.tbar_end", 2},
+                      {"numerics.steps_per_tbar", 16}}}};
+  const Case c = srv::case_from_json(doc);
+  srv::RowThreadPool pool(2, 1, false);
+  std::mutex m;
+  std::vector<flutterlab::Progress> seen;
+  RunControl control;
+  control.tasks = &pool;
+  control.on_progress = [&](const flutterlab::Progress& p) {
+    const std::lock_guard<std::mutex> lock(m);
+    seen.push_back(p);
+  };
+  flutterlab::runs::run_case(flutterlab::simulation::ValidatedCase::validate(c), control);
+  ASSERT_FALSE(seen.empty());
+  bool named = false;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    if (i > 0) {
+      EXPECT_GE(seen[i].fraction, seen[i - 1].fraction - 1e-12) << seen[i].stage;
+    }
+    named = named || seen[i].stage.find(" of at most 12 (Ubar ") != std::string::npos;
+  }
+  EXPECT_TRUE(named);
+  EXPECT_EQ(seen.back().fraction, 1.0);
 }
 
 TEST(Threads, AFullEulerSuppressionMapGivesTheSameResultDocumentWithItsRunsSideBySide) {

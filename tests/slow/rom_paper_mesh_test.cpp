@@ -120,8 +120,9 @@ TEST(RomPaperMesh, ClosedLoopsFig4AndFig5HaveFullEulersOutcomeInFourOfFiveSeeds)
                   rs ? "suppressed" : "not suppressed", rom.number("tbar_half"),
                   es ? "suppressed" : "not suppressed", euler.number("tbar_half"));
       same += rs == es ? 1 : 0;
-      if (rs && es)
+      if (rs && es) {
         EXPECT_NEAR(rom.number("tbar_half") / euler.number("tbar_half"), 1.0, 0.3) << preset << " " << seed;
+      }
     }
     EXPECT_GE(same, 4) << preset;
   }

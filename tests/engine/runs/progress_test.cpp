@@ -98,3 +98,20 @@ TEST(Progress, AMapsRunsAndASweepsPointsAddUpToOneFractionThatOnlyGrows) {
   expect_growing(points, "sweep");
   EXPECT_TRUE(has_stage(points, "Mach 0.5 (point 2 of 3)"));
 }
+
+// A full-Euler flutter search, its rounds' trials one after another: the trials by number and
+// speed, then the static divergence, in a fraction that only grows.
+TEST(Progress, AnEulerFlutterSearchNamesItsTrialsAndOnlyGrows) {
+  Case flutter = flutterlab::simulation::find_preset("open_loop_64a006")->value;
+  flutter.kind = CaseKind::flutter;
+  flutter.flow.aero_model = AeroModel::euler;
+  flutter.mesh.preset = "coarse";
+  flutter.speed.ubar = 3.0;
+  flutter.timeline.tbar_end = 2.0;
+  flutter.numerics.steps_per_tbar = 16;
+  const std::vector<Progress> trials = reports_of(flutter);
+  expect_growing(trials, "flutter");
+  EXPECT_TRUE(has_stage(trials, "flutter trial 1 of at most 12 (Ubar 1.8)"));
+  EXPECT_TRUE(has_stage(trials, "flutter trial 2 of at most 12 (Ubar 3)"));
+  EXPECT_TRUE(has_stage(trials, "static divergence"));
+}
