@@ -54,6 +54,18 @@ std::string result_text_on_tasks(const json& doc, int threads) {
       flutterlab::runs::run_case(flutterlab::simulation::ValidatedCase::validate(c), control), c));
 }
 
+// A full-Euler flutter search of the coarse 64A006 from Ubar 3 with trials of `tbar` (16 steps per tbar).
+json coarse_flutter_search(double tbar) {
+  return {{"preset", "open_loop_64a006"},
+          {"overrides",
+           {{"kind", "flutter"},
+            {"flow.aero_model", "euler"},
+            {"mesh.preset", "coarse"},
+            {"speed.ubar", 3.0},
+            {"timeline.tbar_end", tbar},
+            {"numerics.steps_per_tbar", 16}}}};
+}
+
 }  // namespace
 
 TEST(Threads, TheReducedOrderIdentificationGivesTheSameModelOnTwoAndFourTaskThreadsAsOnOne) {
@@ -85,14 +97,7 @@ TEST(Threads, AFullEulerFlutterSweepGivesTheSameResultDocumentWithItsPointsSideB
 // A full-Euler flutter search runs its trials in rounds of two, side by side on two task threads:
 // the same trials and the same result document as one after another.
 TEST(Threads, AFullEulerFlutterSearchGivesTheSameResultDocumentWithItsTrialsSideBySide) {
-  const json doc = {{"preset", "open_loop_64a006"},
-                    {"overrides",
-                     {{"kind", "flutter"},
-                      {"flow.aero_model", "euler"},
-                      {"mesh.preset", "coarse"},
-                      {"speed.ubar", 3.0},
-                      {"timeline.tbar_end", 4},
-                      {"numerics.steps_per_tbar", 16}}}};
+  const json doc = coarse_flutter_search(4.0);
   const std::string one = result_text_on_tasks(doc, 1);
   ASSERT_NE(one.find("\"trials\""), std::string::npos);
   ASSERT_NE(one.find("\"flutter_found\":true"), std::string::npos);
@@ -102,14 +107,7 @@ TEST(Threads, AFullEulerFlutterSearchGivesTheSameResultDocumentWithItsTrialsSide
 // The progress of a flutter search with its trials side by side only grows, names the trials and
 // their speeds, and ends at 1.
 TEST(Threads, AFlutterSearchWithItsTrialsSideBySideReportsGrowingProgress) {
-  const json doc = {{"preset", "open_loop_64a006"},
-                    {"overrides",
-                     {{"kind", "flutter"},
-                      {"flow.aero_model", "euler"},
-                      {"mesh.preset", "coarse"},
-                      {"speed.ubar", 3.0},
-                      {"timeline.tbar_end", 2},
-                      {"numerics.steps_per_tbar", 16}}}};
+  const json doc = coarse_flutter_search(2.0);
   const Case c = srv::case_from_json(doc);
   srv::RowThreadPool pool(2, 1, false);
   std::mutex m;
