@@ -76,11 +76,13 @@ using ResponseRound = std::function<std::vector<ResponseEstimate>(const std::vec
 /// flutter point is found), in rounds of two trials (docs/engine.md, "The flutter search"):
 /// round 1 runs ubar_low and ubar_high; while no trial is unstable the next round runs 1.25 and
 /// 1.25^2 times the highest, while none is stable 0.8 and 0.64 times the lowest (down to a fifth of
-/// ubar_low). Once the growth rate changes sign between two trials, each round runs two speeds
-/// about the zero of the quadratic through the bracket and its nearest other trial, apart by
-/// twice the difference between that zero and the secant's; the search ends when the bracket is
-/// narrower than relative_tolerance, or the two zeros agree to a quarter of it. The speeds a round
-/// runs depend only on the trials before it, so the result does not depend on how a round is run.
+/// ubar_low). Once the growth rate changes sign between two trials, the zero is estimated by the
+/// highest-order interpolation at hand (the secant; the quadratic with the nearest other trial; the
+/// cubic with one trial beyond each end of the bracket), its error by the difference to the lower
+/// orders', and each round runs two speeds twice that error either side of the estimate.
+/// The search ends when the bracket is narrower than relative_tolerance, or (the bracket within 16
+/// times it) the cubic's error is below a quarter of it, or after max_evaluations trials. The speeds
+/// a round runs depend only on the trials before it, so the result does not depend on how a round is run.
 BracketResult search_flutter_speed(const ResponseRound& responses, const BracketOptions& options = {});
 
 /// The same search with the trials of each round run one after another by `response`.
