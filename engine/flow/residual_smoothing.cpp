@@ -66,6 +66,11 @@ namespace {
 // Four doubles as one value (GCC's vector extension: one AVX2 operation, or two SSE2 ones, per
 // arithmetic operator, element by element with IEEE arithmetic, so the bits are the scalar code's).
 typedef double Double4 __attribute__((vector_size(32)));
+// Returned by value from these inline helpers only, never across a library boundary, so GCC's note
+// that the ABI of such a return differs between baseline and AVX code does not apply.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
 inline Double4 load4(const double* a) {
   Double4 v;
   std::memcpy(&v, a, sizeof v);
