@@ -1999,7 +1999,9 @@ components:
           additionalProperties: false
           properties:
             ubar:
-              description: Reduced speed V / (b omega_alpha).
+              description: Reduced speed V / (b omega_alpha). Kinds flutter and flutter_sweep with aero_model euler start
+                their search from trials at 0.6 and 1 times it, so give a speed a little above the expected
+                flutter speed (docs/engine.md, The flutter search).
               type: number
               exclusiveMinimum: 0
               maximum: 100

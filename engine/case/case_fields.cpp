@@ -301,7 +301,9 @@ std::vector<FieldSpec> make_case_fields() {
   f.push_back(number("structure.damping_ratio", &Case::structure, &StructureSpec::damping_ratio, "",
                      between(0, 1), "Viscous damping ratio of each uncoupled structural mode."));
   f.push_back(number("speed.ubar", &Case::speed, &SpeedSpec::ubar, "", above_to(0, 100),
-                     "Reduced speed V / (b omega_alpha)."));
+                     "Reduced speed V / (b omega_alpha). Kinds flutter and flutter_sweep with aero_model "
+                     "euler start their search from trials at 0.6 and 1 times it, so give a speed a little "
+                     "above the expected flutter speed (docs/engine.md, The flutter search)."));
 
   // --- prescribed motion (kind forced) ---
   f.push_back(number("motion.pitch_mean_deg", &Case::motion, &MotionSpec::pitch_mean_deg, "deg",
