@@ -166,7 +166,7 @@ BracketResult search_flutter_speed(const ResponseRound& responses, const Bracket
       run_round({1.25 * u, 1.5625 * u});
     }
   }
-  // Narrow: two speeds about the zero of the quadratic through the bracket and its nearest trial.
+  // Narrow: two speeds about the estimated zero, until the bracket or the estimate is good enough.
   for (;;) {
     const SortedTrials s(out.trials);
     if (!s.bracketed()) return out;

@@ -62,8 +62,8 @@ struct BracketTrial {
 
 struct BracketResult {
   bool found = false;
-  double ubar = 0.0;                 // growth rate zero, interpolated between the last bracket
-  double frequency_ratio = 0.0;      // interpolated the same way
+  double ubar = 0.0;                 // growth rate zero: the estimate the search ended with
+  double frequency_ratio = 0.0;      // interpolated linearly at it between the bracket's trials
   std::vector<BracketTrial> trials;  // every response run, in order
   int rounds = 0;                    // rounds of (at most two) trials run
 };

@@ -32,6 +32,7 @@
 // the pose rates; a uniform flow stays uniform on the moving mesh to round-off.
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "engine/core/progress.hpp"
@@ -88,24 +89,8 @@ struct SteadyControls {
   int report_every = 50;
 };
 
-struct SteadyResult {
-  int iterations = 0;                 // iterations (multigrid: cycles)
-  int growing = 0;                    // iterations after which the residual was larger than before
-  double residual_drop_orders = 0.0;  // log10(first / last) of the RMS density residual
-  bool converged = false;
-  std::vector<std::pair<int, double>> history;  // (iteration, RMS density residual)
-  // Restarts after a divergence (solve_steady): how many, the iteration the first attempt diverged
-  // in, and the ramp the converging attempt used. history and the counts above are its own.
-  int restarts = 0;
-  int diverged_at_iteration = 0;
-  double restart_cfl_start = 0.0;
-  int restart_ramp_iterations = 0;
-  int restart_levels = 0;    // grid levels of the converging attempt, the fine one included
-  double restart_cfl = 0.0;  // the Courant number it ramped to (0: numerics.cfl)
-};
-
 /// The Courant-number ramps solve_steady tries, one after another, when a steady solve without a
-/// ramp diverges (docs/engine.md, "A steady start that diverges").
+/// ramp diverges (docs/engine.md, "A steady solve that diverges").
 struct SteadyRestart {
   double cfl_start;
   int ramp_iterations;
@@ -114,6 +99,24 @@ struct SteadyRestart {
 };
 inline constexpr SteadyRestart steady_restarts[] = {
     {2.0, 20, -1, 0.0}, {1.0, 50, -1, 0.0}, {1.0, 50, 1, 0.0}, {1.0, 50, 0, default_cfl_single_grid}};
+
+/// The attempt in words: "from 2 over 20 iterations", "... on 2 grid levels", "... on the fine grid
+/// alone, to 6" (the notes and the error of a steady solve that diverged).
+std::string steady_restart_text(const SteadyRestart& restart);
+
+struct SteadyResult {
+  int iterations = 0;                 // iterations (multigrid: cycles)
+  int growing = 0;                    // iterations after which the residual was larger than before
+  double residual_drop_orders = 0.0;  // log10(first / last) of the RMS density residual
+  bool converged = false;
+  std::vector<std::pair<int, double>> history;  // (iteration, RMS density residual)
+  // Restarts after a divergence (solve_steady): how many, the iteration the first attempt diverged
+  // in, and the attempt that converged. history and the counts above are its own.
+  int restarts = 0;
+  int diverged_at_iteration = 0;
+  SteadyRestart restart{};
+  int restart_levels = 0;  // grid levels of the converging attempt, the fine one included
+};
 
 struct StageInfo {
   int stage;                  // 1..5

@@ -37,6 +37,14 @@ double EulerSolver::steady_iteration() {
   return rms;
 }
 
+std::string steady_restart_text(const SteadyRestart& x) {
+  return "from " + general_text(x.cfl_start, 6) + " over " + std::to_string(x.ramp_iterations) +
+         " iterations" +
+         (x.coarse_levels < 0    ? std::string()
+          : x.coarse_levels == 0 ? " on the fine grid alone, to " + general_text(x.cfl, 6)
+                                 : " on " + std::to_string(x.coarse_levels + 1) + " grid levels");
+}
+
 SteadyResult EulerSolver::solve_steady(const SteadyControls& c, const RunControl& control) {
   steady_progress_floor_ = 0.0;
   if (c.cfl_ramp_iterations > 0) return iterate_steady(c, control);
@@ -58,8 +66,8 @@ SteadyResult EulerSolver::solve_steady(const SteadyControls& c, const RunControl
       SteadyControls ramped = c;
       ramped.cfl_start = x.cfl_start;
       ramped.cfl_ramp_iterations = x.ramp_iterations;
-      struct AttemptSettings {  // the attempt's levels and Courant number, back to the solver's however it
-                                // ends
+      // The attempt's levels and Courant number, back to the solver's however it ends.
+      struct AttemptSettings {
         int& levels;
         double& cfl;
         ~AttemptSettings() {
@@ -74,16 +82,11 @@ SteadyResult EulerSolver::solve_steady(const SteadyControls& c, const RunControl
         r.restarts = attempts;
         r.restart_levels = 1 + (x.coarse_levels < 0 ? static_cast<int>(coarse_.size()) : x.coarse_levels);
         r.diverged_at_iteration = diverged_at;
-        r.restart_cfl_start = x.cfl_start;
-        r.restart_ramp_iterations = x.ramp_iterations;
-        r.restart_cfl = steady_cfl_limit_;
+        r.restart = x;
+        r.restart.cfl = steady_cfl_limit_;  // what it ramped to: at most the solver's own
         return r;
       } catch (const DivergenceError&) {
-        tried += (tried.empty() ? "" : ", ") + std::string("from ") + general_text(x.cfl_start, 6) +
-                 " over " + std::to_string(x.ramp_iterations) + " iterations" +
-                 (x.coarse_levels < 0    ? std::string()
-                  : x.coarse_levels == 0 ? " on the fine grid alone, to " + general_text(x.cfl, 6)
-                                         : " on " + std::to_string(x.coarse_levels + 1) + " grid levels");
+        tried += (tried.empty() ? "" : ", ") + steady_restart_text(x);
       }
     }
     restore(entry);

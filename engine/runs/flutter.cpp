@@ -113,20 +113,16 @@ FlutterResult run_flutter_by_responses(const simulation::Case& c, const RunContr
                  std::to_string(o.max_evaluations) + " (Ubar " +
                  general_text(ubars[static_cast<std::size_t>(i)], 6) + ")";
         };
-        if (task_threads(tasks, n) > 1) {
-          for_points(tasks, n, round, stage, [&](int i, const RunControl& part) {
-            simulation::SteadyStartCache own = start;  // a copy: no trial writes what another reads
-            e[static_cast<std::size_t>(i)] =
-                response_estimate(c, ubars[static_cast<std::size_t>(i)], part, &own);
-          });
-        } else {
-          for (int i = 0; i < n; ++i) {
-            simulation::SteadyStartCache own = start;
-            e[static_cast<std::size_t>(i)] = response_estimate(
-                c, ubars[static_cast<std::size_t>(i)],
-                round.part(static_cast<double>(i) / n, static_cast<double>(i + 1) / n, stage(i)), &own);
-          }
-        }
+        auto trial = [&](int i, const RunControl& part) {
+          simulation::SteadyStartCache own = start;  // a copy: no trial writes what another reads
+          e[static_cast<std::size_t>(i)] =
+              response_estimate(c, ubars[static_cast<std::size_t>(i)], part, &own);
+        };
+        if (task_threads(tasks, n) > 1)
+          for_points(tasks, n, round, stage, trial);
+        else
+          for (int i = 0; i < n; ++i)
+            trial(i, round.part(static_cast<double>(i) / n, static_cast<double>(i + 1) / n, stage(i)));
         trials_run += n;
         return e;
       },

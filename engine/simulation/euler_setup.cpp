@@ -54,12 +54,9 @@ std::optional<std::string> steady_restart_note(const flow::SteadyResult& s, std:
   if (s.restarts == 0) return std::nullopt;
   return std::string(what) + " diverged in iteration " + std::to_string(s.diverged_at_iteration) +
          " at numerics.cfl from the start and was solved again from the same start with the Courant number "
-         "ramped from " +
-         general_text(s.restart_cfl_start, 6) +
-         (s.restart_cfl > 0.0 ? " to " + general_text(s.restart_cfl, 6) : std::string()) +
-         " over its first " + std::to_string(s.restart_ramp_iterations) + " iterations, on " +
-         std::to_string(s.restart_levels) + " grid level" + (s.restart_levels == 1 ? "" : "s") + " (" +
-         std::to_string(s.iterations) + " iterations)";
+         "ramped " +
+         flow::steady_restart_text(s.restart) + " (" + std::to_string(s.iterations) + " iterations on " +
+         std::to_string(s.restart_levels) + " grid level" + (s.restart_levels == 1 ? "" : "s") + ")";
 }
 
 std::optional<std::string> steady_start_shortfall_note(const flow::SteadyResult& start) {

@@ -65,8 +65,8 @@ TEST(SteadyRestart, ADivergingStartIsSolvedAgainWithTheCourantNumberRampedUp) {
   ASSERT_TRUE(r.converged);
   EXPECT_EQ(r.restarts, 1);
   EXPECT_GT(r.diverged_at_iteration, 0);
-  EXPECT_DOUBLE_EQ(r.restart_cfl_start, steady_restarts[0].cfl_start);
-  EXPECT_EQ(r.restart_ramp_iterations, steady_restarts[0].ramp_iterations);
+  EXPECT_DOUBLE_EQ(r.restart.cfl_start, steady_restarts[0].cfl_start);
+  EXPECT_EQ(r.restart.ramp_iterations, steady_restarts[0].ramp_iterations);
   EXPECT_EQ(r.restart_levels, a.solver.multigrid_levels());
   SteadyControls ramped = to_orders(6.0);
   ramped.cfl_start = steady_restarts[0].cfl_start;
@@ -77,7 +77,7 @@ TEST(SteadyRestart, ADivergingStartIsSolvedAgainWithTheCourantNumberRampedUp) {
   EXPECT_TRUE(same_bits(a.solver.state(), b.solver.state()));
   const auto note = simulation::steady_restart_note(r, "the steady start");
   ASSERT_TRUE(note.has_value());
-  EXPECT_NE(note->find("ramped from 2 over its first 20 iterations"), std::string::npos) << *note;
+  EXPECT_NE(note->find("ramped from 2 over 20 iterations"), std::string::npos) << *note;
   EXPECT_FALSE(simulation::steady_restart_note(direct, "the steady start").has_value());
 }
 
