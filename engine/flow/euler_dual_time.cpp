@@ -113,8 +113,13 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
       pseudo_time_residual(U_n, fine, res_, L_);
       first = rms_density(L_, V_new);
     }
-    const double rms = pseudo_time_step(U_, fine, scratch_);
-    if (s == 0 && extrapolate && !(rms <= first)) {
+    // With multigrid, the step and the left-hand side at its result in one (fewer parallel
+    // regions), except where the step may be thrown away.
+    const bool trying_start = s == 0 && extrapolate;
+    const double rms = multigrid && !trying_start
+                           ? pseudo_time_step_and_residual(U_, fine, scratch_, res_, L_)
+                           : pseudo_time_step(U_, fine, scratch_);
+    if (trying_start && !(rms <= first)) {
       // The extrapolation is a worse start than U_n (a violent motion, or an error that alternates
       // from step to step, which it would amplify): this step starts again from U_n.
       U_ = U_n;
@@ -123,7 +128,7 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
       continue;
     }
     if (multigrid) {
-      pseudo_time_residual(U_, fine, res_, L_);
+      if (trying_start) pseudo_time_residual(U_, fine, res_, L_);
       // From the extrapolated start, the levels of MultigridOptions::dual_time_levels; from U_n, all.
       coarse_.correct(L_, U_, fine.time, extrapolate ? coarse_.extrapolated_step_size() : coarse_.size());
     }

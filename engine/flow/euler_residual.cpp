@@ -220,6 +220,12 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::j_differences(int j0, int j1) const
 
 void EulerResidual::evaluate(const std::vector<Conserved>& U, const mesh::FaceGeometry& g,
                              bool with_dissipation, Residual& out, bool with_spectral_radius) const {
+  evaluate(U, g, with_dissipation, out, with_spectral_radius, RowWork{});
+}
+
+void EulerResidual::evaluate(const std::vector<Conserved>& U, const mesh::FaceGeometry& g,
+                             bool with_dissipation, Residual& out, bool with_spectral_radius,
+                             const RowWork& fused) const {
   with_spectral_radius = with_spectral_radius || with_dissipation;
   const int ni = mesh_->ni(), nj = mesh_->nj();
   const std::size_t nn = U.size();
@@ -229,8 +235,10 @@ void EulerResidual::evaluate(const std::vector<Conserved>& U, const mesh::FaceGe
 
   // 1-2. The node arrays, then (they read the rows beside) the differences outwards, and the
   //      far-field boundary's terms, split around (the same chunks of i as of j).
-  for_rows(parallel_, nj, ni,
-           [&](int, int j0, int j1) { node_arrays(U, with_spectral_radius, with_dissipation, j0, j1); });
+  for_rows(parallel_, nj, ni, [&](int chunk, int j0, int j1) {
+    if (fused.before) (*fused.before)(chunk, j0, j1);
+    node_arrays(U, with_spectral_radius, with_dissipation, j0, j1);
+  });
   for_rows(parallel_, nj, ni, [&](int, int j0, int j1) {
     if (with_dissipation) j_differences(j0, j1);
     farfield_terms(U, g, with_spectral_radius, static_cast<int>(static_cast<long>(ni) * j0 / nj),
@@ -248,6 +256,7 @@ void EulerResidual::evaluate(const std::vector<Conserved>& U, const mesh::FaceGe
     else
       evaluate_rows<false, false>(g, out, j0, j1, faces);
     boundaries(g, with_spectral_radius, j0, j1, out);
+    if (fused.after) (*fused.after)(chunk, j0, j1);
   });
 }
 

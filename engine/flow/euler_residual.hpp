@@ -57,6 +57,22 @@ class EulerResidual {
   void evaluate(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_dissipation,
                 Residual& out, bool with_spectral_radius = true) const;
 
+  /// Node-by-node work fused into evaluate()'s passes over the grid rows, so that a time step's
+  /// loops hand out fewer parallel regions (docs/engine.md, "Threads"). Each is called as
+  /// f(chunk, j0, j1) by the chunk of rows [j0, j1) that computes those rows (the chunks of
+  /// for_rows over the mesh's rows), serially in the caller when the loop is not split:
+  ///  - `before`, ahead of the chunk's node arrays: it may write U's rows [j0, j1) (and any
+  ///    per-node array of those rows), which the chunk then reads;
+  ///  - `after`, once the chunk's node balances (boundaries included) are done: it may read and
+  ///    write out's rows [j0, j1).
+  /// The arithmetic of every node is the same as running each part in a loop of its own.
+  struct RowWork {
+    const ChunkFunction* before = nullptr;
+    const ChunkFunction* after = nullptr;
+  };
+  void evaluate(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_dissipation,
+                Residual& out, bool with_spectral_radius, const RowWork& fused) const;
+
   /// The executor its loops split over grid rows on (nullptr: serial; not owned). Any gives the
   /// same bits: each row's faces and nodes are computed as the serial loop does, a chunk
   /// recomputing the j-faces from the row below it into its own row buffers.

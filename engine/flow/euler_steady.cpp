@@ -26,14 +26,12 @@ PseudoTimeProblem EulerSolver::steady_problem() const {
 double EulerSolver::steady_iteration() {
   update_farfield_vortex();
   const PseudoTimeProblem fine = steady_problem();
-  const double rms = pseudo_time_step(U_, fine, scratch_);
-  if (!coarse_.empty()) {
-    pseudo_time_residual(U_, fine, res_, L_);
-    const std::size_t depth = steady_coarse_levels_ < 0
-                                  ? coarse_.size()
-                                  : std::min(coarse_.size(), static_cast<std::size_t>(steady_coarse_levels_));
-    if (depth > 0) coarse_.correct(L_, U_, {}, depth);
-  }
+  if (coarse_.empty()) return pseudo_time_step(U_, fine, scratch_);
+  const double rms = pseudo_time_step_and_residual(U_, fine, scratch_, res_, L_);
+  const std::size_t depth = steady_coarse_levels_ < 0
+                                ? coarse_.size()
+                                : std::min(coarse_.size(), static_cast<std::size_t>(steady_coarse_levels_));
+  if (depth > 0) coarse_.correct(L_, U_, {}, depth);
   return rms;
 }
 

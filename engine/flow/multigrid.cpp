@@ -48,13 +48,15 @@ void CoarseLevels::cycle(std::size_t l, std::size_t depth, const std::vector<Con
                          std::vector<Conserved>& U_finer, const PhysicalTimeTerm& time) {
   Level& c = *levels_[l];
   const std::size_t nc = c.node_of_finer.size();
-  const int nic = c.mesh.ni(), njc = c.mesh.nj();
+  const int nic = c.mesh.ni();
   c.U.resize(nc);
   c.U_start.resize(nc);
   c.P.resize(nc);
-  // Injection, and the forcing: the restricted finer left-hand side ...
-  for_nodes(parallel_, nic, njc, [&](std::size_t k0, std::size_t k1) {
-    for (std::size_t k = k0; k < k1; ++k) {
+  // Injection, and the forcing: the restricted finer left-hand side (ahead of the level's rows in
+  // its residual's passes) ...
+  auto inject = [&](int, int j0, int j1) {
+    const std::size_t k1 = static_cast<std::size_t>(j1) * static_cast<std::size_t>(nic);
+    for (std::size_t k = static_cast<std::size_t>(j0) * static_cast<std::size_t>(nic); k < k1; ++k) {
       c.U[k] = U_finer[c.node_of_finer[k]];
       c.U_start[k] = c.U[k];
       Conserved& P = c.P[k];
@@ -66,21 +68,24 @@ void CoarseLevels::cycle(std::size_t l, std::size_t depth, const std::vector<Con
         for (int q = 0; q < 4; ++q) P[q] += w * Lf[q];
       }
     }
-  });
-  // ... minus this level's at the injected solution.
-  PseudoTimeProblem p = problem(c, time);
-  pseudo_time_residual(c.U, p, c.scratch.res, c.L);
-  for_nodes(parallel_, nic, njc, [&](std::size_t k0, std::size_t k1) {
-    for (std::size_t k = k0; k < k1; ++k)
+  };
+  // ... minus this level's at the injected solution (after its rows).
+  auto subtract = [&](int, int j0, int j1) {
+    const std::size_t k1 = static_cast<std::size_t>(j1) * static_cast<std::size_t>(nic);
+    for (std::size_t k = static_cast<std::size_t>(j0) * static_cast<std::size_t>(nic); k < k1; ++k)
       for (int q = 0; q < 4; ++q) c.P[k][q] -= c.L[k][q];
-  });
+  };
+  PseudoTimeProblem p = problem(c, time);
+  const ChunkFunction before(inject), after(subtract);
+  pseudo_time_residual(c.U, p, c.scratch.res, c.L, {&before, &after});
   p.source = &c.P;
   const int visits = options_.cycle == MultigridCycle::w ? 2 : 1;
   for (int v = 0; v < visits; ++v) {
-    pseudo_time_step(c.U, p, c.scratch);
     if (l + 1 < depth) {
-      pseudo_time_residual(c.U, p, c.scratch.res, c.L);
+      pseudo_time_step_and_residual(c.U, p, c.scratch, c.scratch.res, c.L);
       cycle(l + 1, depth, c.L, c.U, time);
+    } else {
+      pseudo_time_step(c.U, p, c.scratch);
     }
   }
   // The correction, interpolated to the finer level, smoothed there and added.

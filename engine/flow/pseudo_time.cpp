@@ -14,16 +14,6 @@ bool dissipation_at(const PseudoTimeProblem& p, int k) {
   return p.hybrid ? HybridRungeKutta5::evaluate_dissipation[k] : RungeKutta5::evaluate_dissipation[k];
 }
 
-// f(n0, n1) over the level's nodes, split by grid rows on the residual's executor.
-template <class F>
-void for_nodes(const PseudoTimeProblem& p, F&& f) {
-  const mesh::OMesh& m = p.residual->mesh();
-  const std::size_t ni = static_cast<std::size_t>(m.ni());
-  for_rows(p.residual->parallel(), m.nj(), m.ni(), [&](int, int j0, int j1) {
-    f(static_cast<std::size_t>(j0) * ni, static_cast<std::size_t>(j1) * ni);
-  });
-}
-
 // The dissipation of stage k over nodes [n0, n1): the last evaluated (the paper's scheme), or the
 // hybrid scheme's blend into s.D (sized by the caller).
 FLUTTERLAB_VECTOR_CLONES const std::vector<Conserved>& stage_dissipation(const PseudoTimeProblem& p, int k,
@@ -100,25 +90,80 @@ void copy_nodes(const std::vector<Conserved>& from, std::vector<Conserved>& to, 
             to.begin() + static_cast<std::ptrdiff_t>(n0));
 }
 
+// Rows [j0, j1) of a level as its nodes [n0, n1).
+struct RowNodes {
+  std::size_t ni;
+  std::size_t operator()(int j) const { return static_cast<std::size_t>(j) * ni; }
+};
+
+// The residual evaluation of a stage with the node-by-node work `before` (it may write U's rows)
+// and `after` (it reads the rows' residual) fused into its row passes (EulerResidual::RowWork).
+template <class Before, class After>
+void evaluate_fused(const PseudoTimeProblem& p, const std::vector<Conserved>& U, bool with_dissipation,
+                    Residual& res, bool with_spectral_radius, Before&& before, After&& after) {
+  const ChunkFunction b(before), a(after);
+  p.residual->evaluate(U, *p.geometry, with_dissipation, res, with_spectral_radius, {&b, &a});
+}
+
+// The left-hand side after a step (pseudo_time_step_and_residual): R, res and the work of the
+// caller fused into the residual's rows; nullptr: none.
+struct ResidualAfter {
+  Residual* res = nullptr;
+  std::vector<Conserved>* R = nullptr;
+  const EulerResidual::RowWork* also = nullptr;  // its `after` only (its `before` is the step's)
+};
+
+void residual_with(const std::vector<Conserved>& U, const PseudoTimeProblem& p, const ResidualAfter& out,
+                   const ChunkFunction* before);
+
+// The stage loops of both forms, fused into the residuals' row passes: stage k's residual runs
+// with the update of stage k - 1 (stage 0: `start`) ahead of its rows and the stage's own
+// node work (`stage`, then the rings of the smoothing) after them; the smoothing's rays, which
+// need every row, run after the residual; the last stage's update runs alone, or ahead of the
+// rows of the residual the caller asked for. Per node, the serial order of every operation.
+template <class Start, class Stage, class Update>
+void stages(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s, Start&& start,
+            Stage&& stage, Update&& update, const ResidualAfter& then) {
+  const RowNodes nodes{static_cast<std::size_t>(p.residual->mesh().ni())};
+  for (int k = 0; k < RungeKutta5::n_stages; ++k) {
+    auto before = [&](int, int j0, int j1) {
+      if (k == 0)
+        start(nodes(j0), nodes(j1));
+      else
+        update(k - 1, nodes(j0), nodes(j1));
+    };
+    auto after = [&](int, int j0, int j1) {
+      stage(k, nodes(j0), nodes(j1));
+      if (p.smoothing) p.smoothing->smooth_rings(s.R, j0, j1);
+    };
+    evaluate_fused(p, U, dissipation_at(p, k), s.res, k == 0, before, after);
+    if (p.smoothing) p.smoothing->smooth_rays(s.R, p.residual->parallel());
+  }
+  auto last = [&](int, int j0, int j1) { update(RungeKutta5::n_stages - 1, nodes(j0), nodes(j1)); };
+  if (then.R) {
+    const ChunkFunction f(last);
+    residual_with(U, p, then, &f);
+  } else {
+    const mesh::OMesh& m = p.residual->mesh();
+    for_rows(p.residual->parallel(), m.nj(), m.ni(), last);
+  }
+}
+
 // Steady form: the smoothed local update dtau / V (R(U(k-1)) + s).
-double steady_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s) {
+double steady_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s,
+                   const ResidualAfter& then) {
   const std::size_t nn = U.size();
   s.U0.resize(nn);
   s.R.resize(nn);
   s.dt_local.resize(nn);
   s.square.resize(nn);
   if (p.hybrid) s.D.resize(nn);
-  for_nodes(p, [&](std::size_t n0, std::size_t n1) { copy_nodes(U, s.U0, n0, n1); });
-  double rms = 0.0;
-  for (int k = 0; k < RungeKutta5::n_stages; ++k) {
-    p.residual->evaluate(U, *p.geometry, dissipation_at(p, k), s.res, k == 0);
-    for_nodes(p, [&](std::size_t n0, std::size_t n1) { steady_stage(p, s, k, n0, n1); });
-    if (k == 0) rms = rms_of_squares(s.square);
-    if (p.smoothing) p.smoothing->apply(s.R, p.residual->parallel());
-    const double a = RungeKutta5::alpha[k];
-    for_nodes(p, [&](std::size_t n0, std::size_t n1) { steady_update(U, s, a, n0, n1); });
-  }
-  return rms;
+  stages(
+      U, p, s, [&](std::size_t n0, std::size_t n1) { copy_nodes(U, s.U0, n0, n1); },
+      [&](int k, std::size_t n0, std::size_t n1) { steady_stage(p, s, k, n0, n1); },
+      [&](int k, std::size_t n0, std::size_t n1) { steady_update(U, s, RungeKutta5::alpha[k], n0, n1); },
+      then);
+  return rms_of_squares(s.square);
 }
 
 // Dual time over nodes [n0, n1): the physical-time term at U(0) and the known part.
@@ -156,7 +201,8 @@ FLUTTERLAB_VECTOR_CLONES void dual_time_stage(const PseudoTimeProblem& p, Pseudo
 }
 
 // Dual-time form: the physical-time term at U(0), point-implicit in every stage.
-double dual_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s) {
+double dual_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s,
+                      const ResidualAfter& then) {
   const std::size_t nn = U.size();
   s.U0.resize(nn);
   s.R.resize(nn);
@@ -165,20 +211,18 @@ double dual_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, Pse
   s.square.resize(nn);
   s.stage_factor.resize(RungeKutta5::n_stages * nn);
   if (p.hybrid) s.D.resize(nn);
-  for_nodes(p, [&](std::size_t n0, std::size_t n1) {
-    copy_nodes(U, s.U0, n0, n1);
-    dual_time_term(p, s, n0, n1);
-  });
-  double rms = 0.0;
-  for (int k = 0; k < RungeKutta5::n_stages; ++k) {
-    p.residual->evaluate(U, *p.geometry, dissipation_at(p, k), s.res, k == 0);
-    for_nodes(p, [&](std::size_t n0, std::size_t n1) { dual_time_stage(p, s, k, n0, n1); });
-    if (k == 0) rms = rms_of_squares(s.square);
-    if (p.smoothing) p.smoothing->apply(s.R, p.residual->parallel());
-    const double* factor = s.stage_factor.data() + k * nn;
-    for_nodes(p, [&](std::size_t n0, std::size_t n1) { stage_update(s.U0, factor, s.R, U, n0, n1); });
-  }
-  return rms;
+  stages(
+      U, p, s,
+      [&](std::size_t n0, std::size_t n1) {
+        copy_nodes(U, s.U0, n0, n1);
+        dual_time_term(p, s, n0, n1);
+      },
+      [&](int k, std::size_t n0, std::size_t n1) { dual_time_stage(p, s, k, n0, n1); },
+      [&](int k, std::size_t n0, std::size_t n1) {
+        stage_update(s.U0, s.stage_factor.data() + k * nn, s.R, U, n0, n1);
+      },
+      then);
+  return rms_of_squares(s.square);
 }
 
 FLUTTERLAB_VECTOR_CLONES void left_hand_side(const std::vector<Conserved>& U, const PseudoTimeProblem& p,
@@ -205,14 +249,37 @@ double rms_density(const std::vector<Conserved>& R, const std::vector<double>& V
 }
 
 double pseudo_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s) {
-  return p.time.active() ? dual_time_step(U, p, s) : steady_step(U, p, s);
+  return p.time.active() ? dual_time_step(U, p, s, {}) : steady_step(U, p, s, {});
+}
+
+double pseudo_time_step_and_residual(std::vector<Conserved>& U, const PseudoTimeProblem& p,
+                                     PseudoTimeScratch& s, Residual& res, std::vector<Conserved>& R) {
+  const ResidualAfter then{&res, &R, nullptr};
+  return p.time.active() ? dual_time_step(U, p, s, then) : steady_step(U, p, s, then);
 }
 
 void pseudo_time_residual(const std::vector<Conserved>& U, const PseudoTimeProblem& p, Residual& res,
                           std::vector<Conserved>& R) {
-  p.residual->evaluate(U, *p.geometry, true, res);
-  R.resize(U.size());
-  for_nodes(p, [&](std::size_t n0, std::size_t n1) { left_hand_side(U, p, res, R, n0, n1); });
+  residual_with(U, p, {&res, &R, nullptr}, nullptr);
 }
+
+void pseudo_time_residual(const std::vector<Conserved>& U, const PseudoTimeProblem& p, Residual& res,
+                          std::vector<Conserved>& R, const EulerResidual::RowWork& fused) {
+  residual_with(U, p, {&res, &R, &fused}, fused.before);
+}
+
+namespace {
+void residual_with(const std::vector<Conserved>& U, const PseudoTimeProblem& p, const ResidualAfter& out,
+                   const ChunkFunction* before) {
+  out.R->resize(U.size());
+  const RowNodes nodes{static_cast<std::size_t>(p.residual->mesh().ni())};
+  auto after = [&](int chunk, int j0, int j1) {
+    left_hand_side(U, p, *out.res, *out.R, nodes(j0), nodes(j1));
+    if (out.also && out.also->after) (*out.also->after)(chunk, j0, j1);
+  };
+  const ChunkFunction a(after);
+  p.residual->evaluate(U, *p.geometry, true, *out.res, true, {before, &a});
+}
+}  // namespace
 
 }  // namespace flutterlab::flow

@@ -16,7 +16,10 @@
 //    dtau* = dtau / (1 + c_new alpha_k dtau / dt): the physical-time term point-implicit, so the
 //    stage stays stable when dtau exceeds dt.
 // Every loop splits over grid rows on the residual's executor (EulerResidual::parallel), node by
-// node as the serial loop computes them; the RMS is summed after the loop in node order.
+// node as the serial loop computes them; the RMS is summed after the loop in node order. A stage's
+// node work (the update before it, its local steps and residual, the smoothing's rings) runs inside
+// the residual's three passes over the rows (EulerResidual::RowWork), so a stage takes four
+// parallel regions (the three passes and the smoothing's rays) instead of seven.
 #include <vector>
 
 #include "engine/flow/euler_residual.hpp"
@@ -63,5 +66,16 @@ double pseudo_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, P
 /// `res` is the residual's scratch.
 void pseudo_time_residual(const std::vector<Conserved>& U, const PseudoTimeProblem& p, Residual& res,
                           std::vector<Conserved>& R);
+
+/// The same with the caller's node-by-node work fused into its row passes: `fused.before` ahead
+/// of a chunk's rows (it may write U's rows), `fused.after` once R's rows are done
+/// (EulerResidual::RowWork).
+void pseudo_time_residual(const std::vector<Conserved>& U, const PseudoTimeProblem& p, Residual& res,
+                          std::vector<Conserved>& R, const EulerResidual::RowWork& fused);
+
+/// pseudo_time_step, then pseudo_time_residual at the new U, the step's last update fused into
+/// the residual's loops: the same bits as the two calls, in fewer parallel regions.
+double pseudo_time_step_and_residual(std::vector<Conserved>& U, const PseudoTimeProblem& p,
+                                     PseudoTimeScratch& s, Residual& res, std::vector<Conserved>& R);
 
 }  // namespace flutterlab::flow

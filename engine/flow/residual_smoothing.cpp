@@ -57,8 +57,17 @@ ResidualSmoothing::ResidualSmoothing(int ni, int nj, double epsilon) : ni_(ni), 
 
 void ResidualSmoothing::apply(std::vector<Conserved>& R, ParallelRows* parallel) const {
   if (eps_ <= 0.0) return;
+  for_rows(parallel, nj_, ni_, [&](int, int j0, int j1) { smooth_rings(R, j0, j1); });
+  smooth_rays(R, parallel);
+}
+
+void ResidualSmoothing::smooth_rings(std::vector<Conserved>& R, int j0, int j1) const {
+  if (eps_ > 0.0) around(R.data(), j0, j1);
+}
+
+void ResidualSmoothing::smooth_rays(std::vector<Conserved>& R, ParallelRows* parallel) const {
+  if (eps_ <= 0.0) return;
   Conserved* r = R.data();
-  for_rows(parallel, nj_, ni_, [&](int, int j0, int j1) { around(r, j0, j1); });
   for_rows(parallel, ni_, nj_, [&](int, int i0, int i1) { outwards(r, i0, i1); });
 }
 

@@ -21,6 +21,11 @@ class ResidualSmoothing {
   /// Smooths R in place; the rings (around) and then the rays (outwards) split over `parallel`
   /// (nullptr: serial), each line solved as the serial loop solves it.
   void apply(std::vector<Conserved>& R, ParallelRows* parallel = nullptr) const;
+  /// apply() in its two parts, for a caller that fuses the first into a loop over rows of its
+  /// own: the rings of rows [j0, j1) (each row on its own), then, once every row's are done,
+  /// the rays. Both do nothing when epsilon() is 0.
+  void smooth_rings(std::vector<Conserved>& R, int j0, int j1) const;
+  void smooth_rays(std::vector<Conserved>& R, ParallelRows* parallel = nullptr) const;
   double epsilon() const { return eps_; }
 
  private:

@@ -178,6 +178,58 @@ TEST(ParallelRows, ResidualSmoothingIsBitIdenticalOnAnySplit) {
   }
 }
 
+// The node work a caller fuses into the residual's passes (EulerResidual::RowWork): `before` sees
+// every row once, ahead of the residual's reading of it (what it writes into U is what the
+// residual evaluates), and `after` every row once, with the rows' final balances. On 1, 2 and 3
+// threads, a chunk per row pair at the finest split.
+TEST(ParallelRows, WorkFusedIntoTheResidualRunsOnceOnEveryRowAroundItsEvaluation) {
+  const mesh::OMesh m = mesh::make_o_mesh(naca0012, mesh::o_mesh_preset("coarse"));
+  const mesh::EdgeTopology t = mesh::make_edge_topology(m);
+  const std::vector<Vec2>& x = m.nodes();
+  const mesh::FaceGeometry g = mesh::compute_face_geometry(m, t, x);
+  const int ni = m.ni(), nj = m.nj();
+  std::vector<Conserved> start, target;
+  for (const Vec2& p : x) {
+    const double bump = std::exp(-std::hypot(p.x(), p.y()));
+    start.push_back(conserved(1.0, 0.8, 0.0, 1.0 / gamma_gas));
+    target.push_back(conserved(1.0 + 0.2 * bump, 0.8 - 0.3 * bump * std::cos(3.0 * p.y()),
+                               0.1 * bump * std::sin(2.0 * p.x()), 1.0 / gamma_gas * (1.0 + 0.3 * bump)));
+  }
+  const EulerResidual plain(m, t, ResidualOptions{}, Freestream{0.8, 0.0});
+  Residual expected;
+  plain.evaluate(target, g, true, expected);
+  for (int threads : {1, 2, 3}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    server::RowThreadPool pool(threads, 1, false);
+    EulerResidual residual(m, t, ResidualOptions{}, Freestream{0.8, 0.0});
+    residual.set_parallel(&pool);
+    std::vector<Conserved> U = start;
+    std::vector<int> before_calls(static_cast<std::size_t>(nj), 0), after_calls(before_calls);
+    std::vector<Conserved> seen(U.size());
+    Residual out;
+    auto before = [&](int, int j0, int j1) {
+      for (int j = j0; j < j1; ++j) {
+        ++before_calls[static_cast<std::size_t>(j)];
+        for (int i = 0; i < ni; ++i) U[m.node(i, j)] = target[m.node(i, j)];
+      }
+    };
+    auto after = [&](int, int j0, int j1) {
+      for (int j = j0; j < j1; ++j) {
+        ++after_calls[static_cast<std::size_t>(j)];
+        for (int i = 0; i < ni; ++i) seen[m.node(i, j)] = out.flux[m.node(i, j)];
+      }
+    };
+    const ChunkFunction b(before), a(after);
+    residual.evaluate(U, g, true, out, true, {&b, &a});
+    EXPECT_EQ(before_calls, std::vector<int>(static_cast<std::size_t>(nj), 1));
+    EXPECT_EQ(after_calls, std::vector<int>(static_cast<std::size_t>(nj), 1));
+    EXPECT_EQ(std::memcmp(out.flux.data(), expected.flux.data(), U.size() * sizeof(Conserved)), 0);
+    EXPECT_EQ(std::memcmp(out.dissipation.data(), expected.dissipation.data(), U.size() * sizeof(Conserved)),
+              0);
+    EXPECT_EQ(std::memcmp(seen.data(), expected.flux.data(), U.size() * sizeof(Conserved)), 0);
+  }
+}
+
 TEST(ParallelRows, ThreadsForARun) {
   EXPECT_EQ(server::threads_for_run(0, 1, 2), 1);  // automatic: serial (2 threads measured slower here)
   EXPECT_EQ(server::threads_for_run(0, 2, 2), 1);
