@@ -58,7 +58,9 @@ if(FLUTTERLAB_NATIVE)
 endif()
 # std::sqrt without errno: the same results, but the compiler may inline and vectorise it (the flow
 # residual's sound speeds; measured 10 % of a dual-time step spent waiting on the errno check).
-target_compile_options(flutterlab_warnings INTERFACE -fno-math-errno)
+# No fused multiply-adds formed by the compiler: a build for a processor with FMA
+# (FLUTTERLAB_NATIVE, or a clone with AVX-512) gives the same bits as the portable build.
+target_compile_options(flutterlab_warnings INTERFACE -fno-math-errno -ffp-contract=off)
 
 # --- engine version: stamped into every result and the cache key --------------------------------
 execute_process(COMMAND git rev-parse --short=12 HEAD
