@@ -1891,12 +1891,14 @@ components:
               default: extrapolated
               x-unit: ""
             threads:
-              description: "Threads of one Euler run: the residual, smoothing and updates split over grid rows, and the
-                reduced-order identification's pulse runs side by side. 0: automatic: grid loops on 1 thread
-                for now (2 threads measured 0.63-1.0x of one on the 2-core machine: docs/engine.md, Threads),
-                the identification's runs on the cores the server's workers leave the job (every core for
-                flutterlab run); 1: serial; 2 or more: that many, at most the machine's cores. The result is
-                the same to the bit for any count, so it is not part of the result cache key. Unit: threads."
+              description: "Threads of one Euler run: the residual, smoothing and updates split over grid rows, and whole
+                runs side by side (the reduced-order identification's pulse runs, the two trials of each round
+                of a full-Euler flutter search, the points of a sweep or map). 0: automatic: grid loops on 1
+                thread for now (2 threads measured 1.33-1.46x of one when the 2-core machine's cores shared a
+                cache, 0.65x when not: docs/engine.md, Threads), whole runs on the cores the server's workers
+                leave the job (every core for flutterlab run); 1: serial; 2 or more: that many, at most the
+                machine's cores. The result is the same to the bit for any count, so it is not part of the
+                result cache key. Unit: threads."
               type: integer
               minimum: 0
               maximum: 32

@@ -4,9 +4,10 @@
 //   1. NACA 0012 M 0.80 alpha 1.25, paper mesh, multigrid (4 levels, W), 6 orders;
 //   2. AGARD CT5, paper mesh, dual time with multigrid to a 2-order inner drop, 40 steps, one cycle.
 // Each pair also checks that both runs ended on the same bits (the state vector and the loads).
-// The machine is shared: each report gives the load average and the two-core capacity of the
-// moment (two threads' work against one's; 2.0 = a free second core), and --capacity prints only
-// that (to wait for a quiet moment).
+// The machine is shared: each report gives the load average, the two-core capacity of the
+// moment (two threads' work against one's; 2.0 = a free second core) and the pool's hand-out
+// cost (which says whether the two cores share a cache), and --capacity prints only the capacity
+// (to wait for a quiet moment).
 // Usage: bench_euler_threads [--runs N] [--threads T] [--min-nodes K] [--capacity]
 #include <sys/resource.h>
 
@@ -127,6 +128,21 @@ double two_core_capacity() {
   return (a + b) / one;
 }
 
+// What handing one loop to the pool costs now: microseconds per run() of a loop of two chunks of
+// 64 additions each (the caller's and a worker's), over 20,000 loops. It is a round trip of a
+// cache line between the two cores, so it says where the machine has put them: about 0.05-0.3 us
+// when they share a cache, about 1 us when not (docs/engine.md, "Threads").
+double hand_out_us(ParallelRows& pool) {
+  std::vector<double> a(128, 1.0);
+  auto f = [&](int, int begin, int end) {
+    for (int k = begin; k < end; ++k) a[static_cast<std::size_t>(k)] += 1.0;
+  };
+  const int loops = 20000;
+  const auto t0 = Clock::now();
+  for (int k = 0; k < loops; ++k) pool.run(128, 2, ChunkFunction(f));
+  return 1e6 * std::chrono::duration<double>(Clock::now() - t0).count() / loops;
+}
+
 // A serial executor that splits like a two-thread pool and times each chunk: what two free cores
 // could do with the run, T - (time in split loops) + (the longer chunk of each loop), before the
 // cost of handing the loops out (measured: about a microsecond a loop on the shared machine).
@@ -170,9 +186,10 @@ int main(int argc, char** argv) {
       std::printf("%.2f\n", two_core_capacity());
       return 0;
     }
-  std::printf("cores available %d; load average before: %s; two-core capacity %.2f\n",
-              server::available_cores(), load_average().c_str(), two_core_capacity());
   server::RowThreadPool pool(threads, min_nodes);
+  std::printf(
+      "cores available %d; load average before: %s; two-core capacity %.2f; hand-out %.2f us a loop\n",
+      server::available_cores(), load_average().c_str(), two_core_capacity(), hand_out_us(pool));
   const Ct5 ct5;
   struct Case {
     const char* name;
@@ -237,8 +254,8 @@ int main(int argc, char** argv) {
         c.name, 100.0 * timing.in_loops / total, timing.loops, 1e6 * timing.in_loops / timing.loops, threads,
         total / two, total / (two + 1e-6 * timing.loops));
   }
-  std::printf("load average after: %s; two-core capacity %.2f\n", load_average().c_str(),
-              two_core_capacity());
+  std::printf("load average after: %s; two-core capacity %.2f; hand-out %.2f us a loop\n",
+              load_average().c_str(), two_core_capacity(), hand_out_us(pool));
   bool all_same = true;
   for (const Case& c : cases) all_same = all_same && c.same;
   return all_same ? 0 : 1;

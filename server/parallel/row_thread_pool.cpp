@@ -129,10 +129,11 @@ int available_cores() {
 int threads_for_run(int requested, int workers, int cores) {
   cores = std::max(1, cores);
   if (requested > 0) return std::min(requested, cores);
-  // Automatic is serial for now: on the 2-core machine two threads ran at 0.63-1.0x of one (paper
-  // mesh, steady multigrid and CT5 dual time; docs/engine.md "Threads"): the grid loops are too
-  // short (about 4 us each) for the hand-out to pay. The cores a pool of `workers` leaves each run,
-  // max(1, cores / workers), is what automatic will give once they are fused into longer regions.
+  // Automatic is serial for now: on the 2-core virtual machine two threads ran at 1.33-1.46x of one
+  // when its two vCPUs shared a cache and at 0.65-0.67x when they did not, which the host changes
+  // within seconds (paper mesh, steady multigrid and CT5 dual time; docs/engine.md "Threads"). The
+  // cores a pool of `workers` leaves each run, max(1, cores / workers), is what automatic will
+  // give once a split gains in both.
   (void)workers;
   return 1;
 }
