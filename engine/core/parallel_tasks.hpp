@@ -26,7 +26,7 @@ inline int task_threads(const ParallelRows* tasks, int n) {
 template <class F>
 void for_tasks(ParallelRows* tasks, int n, int max_lanes, F&& task) {
   const int lanes = std::min(task_threads(tasks, n), max_lanes);
-  if (lanes <= 1) {
+  if (lanes <= 1 || tasks == nullptr) {  // (the null test also tells GCC's -Wnonnull what lanes implies)
     for (int i = 0; i < n; ++i) task(i, 0);
     return;
   }

@@ -37,110 +37,123 @@ void cell_centroids(const OMesh& m, const std::vector<Vec2>& x, std::vector<Vec2
   }
 }
 
-// Walks every face segment of the dual mesh once, at two sets of node positions x0 and x1 (the same
-// vector for one), and hands it to `visit(kind, index, P0, Q0, P1, Q1)` with P -> Q oriented so
-// that right_normal(Q - P) points from a to b (edges) or out of the fluid (boundaries). `scratch`
-// holds the cell centroids (kept by the caller, so a repeated walk allocates nothing).
-template <class Visit>
-void for_each_face_segment(const OMesh& m, const std::vector<Vec2>& x0, const std::vector<Vec2>& x1,
-                           FaceScratch& scratch, Visit&& visit) {
-  const int ni = m.ni(), nj = m.nj();
-  const bool same = &x0 == &x1;
-  cell_centroids(m, x1, scratch.centroids1);
-  if (!same) cell_centroids(m, x0, scratch.centroids0);
-  const std::vector<Vec2>& c1 = scratch.centroids1;
-  const std::vector<Vec2>& cc0 = same ? c1 : scratch.centroids0;
-  auto cell = [&](int i, int j) { return static_cast<std::size_t>(j) * ni + (i < 0 ? i + ni : i); };
-  auto mid = [](const std::vector<Vec2>& x, Index a, Index b) { return Vec2(0.5 * (x[a] + x[b])); };
-  // i edges: path from the inner cell (j-1) through the midpoint to the outer cell (j).
-  for (int j = 0; j < nj; ++j)
-    for (int i = 0; i < ni; ++i) {
-      const int e = j * ni + i;
-      const Index a = m.node(i, j), b = m.node(i + 1, j);
-      const Vec2 m0 = mid(x0, a, b), m1 = mid(x1, a, b);
-      if (j > 0) visit(0, e, cc0[cell(i, j - 1)], m0, c1[cell(i, j - 1)], m1);
-      if (j < nj - 1) visit(0, e, m0, cc0[cell(i, j)], m1, c1[cell(i, j)]);
-    }
-  // j edges: path from cell (i, j) through the midpoint to cell (i-1, j).
-  const int n_i_edges = ni * nj;
-  for (int j = 0; j + 1 < nj; ++j)
-    for (int i = 0; i < ni; ++i) {
-      const int e = n_i_edges + j * ni + i;
-      const Index a = m.node(i, j), b = m.node(i, j + 1);
-      const Vec2 m0 = mid(x0, a, b), m1 = mid(x1, a, b);
-      visit(0, e, cc0[cell(i, j)], m0, c1[cell(i, j)], m1);
-      visit(0, e, m0, cc0[cell(i - 1, j)], m1, c1[cell(i - 1, j)]);
-    }
-  // Wall half edges (j = 0): along increasing i, so the right normal points into the airfoil.
-  for (int i = 0; i < ni; ++i) {
-    const Index n = m.node(i, 0), nm = m.node(i - 1, 0), np = m.node(i + 1, 0);
-    visit(1, i, mid(x0, nm, n), x0[n], mid(x1, nm, n), x1[n]);
-    visit(1, i, x0[n], mid(x0, n, np), x1[n], mid(x1, n, np));
-  }
-  // Far-field half edges: along decreasing i, so the right normal points outwards.
-  for (int i = 0; i < ni; ++i) {
-    const Index n = m.node(i, nj - 1), nm = m.node(i - 1, nj - 1), np = m.node(i + 1, nj - 1);
-    visit(2, i, mid(x0, np, n), x0[n], mid(x1, np, n), x1[n]);
-    visit(2, i, x0[n], mid(x0, n, nm), x1[n], mid(x1, n, nm));
-  }
+// One segment P -> Q of a dual face, moving linearly from (p0, q0) to (p1, q1) during dt, oriented
+// so that right_normal(Q - P) points from a to b (edges) or out of the fluid (boundaries).
+struct Segment {
+  Vec2 n;    // the normal at the end, or at mid-motion (NormalsAt)
+  double s;  // the rate of the area it sweeps
+  double f;  // its share of the area of the dual cell on its left at the end: 1/2 side midpoint . normal
+};
+inline Segment segment(const Vec2& p0, const Vec2& q0, const Vec2& p1, const Vec2& q1, double inv_dt,
+                       bool at_end) {
+  const Vec2 n_mid = right_normal(0.5 * ((q0 + q1) - (p0 + p1)));
+  const Vec2 n1 = right_normal(q1 - p1);
+  return {at_end ? n1 : n_mid, 0.5 * ((p1 - p0) + (q1 - q0)).dot(n_mid) * inv_dt, 0.25 * (p1 + q1).dot(n1)};
 }
-
-// Every normal and sweep zero (the vectors keep their storage).
-void clear_geometry(const OMesh& m, const EdgeTopology& t, FaceGeometry& g) {
-  g.edge_normal.assign(t.n_edges(), Vec2(0, 0));
-  g.edge_sweep.assign(t.n_edges(), 0.0);
-  g.wall_normal.assign(m.ni(), Vec2(0, 0));
-  g.wall_sweep.assign(m.ni(), 0.0);
-  g.far_normal.assign(m.ni(), Vec2(0, 0));
-  g.far_sweep.assign(m.ni(), 0.0);
-}
+inline Vec2 mid(const std::vector<Vec2>& x, Index a, Index b) { return Vec2(0.5 * (x[a] + x[b])); }
 
 }  // namespace
 
-FaceGeometry compute_face_geometry(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x) {
-  FaceGeometry g;
-  clear_geometry(m, t, g);
-  FaceScratch scratch;
-  for_each_face_segment(m, x, x, scratch,
-                        [&](int kind, int k, const Vec2&, const Vec2&, const Vec2& p, const Vec2& q) {
-                          const Vec2 n = right_normal(q - p);
-                          (kind == 0 ? g.edge_normal : kind == 1 ? g.wall_normal : g.far_normal)[k] += n;
-                        });
-  return g;
-}
-
+// Every face of the dual mesh is two segments: an i-edge's (node (i, j) to (i + 1, j)) from the
+// centroid of cell (i, j - 1) to the edge's midpoint and on to that of cell (i, j) (one of them
+// at the wall and the far field); a j-edge's ((i, j) to (i, j + 1)) from cell (i, j) to the midpoint
+// and on to cell (i - 1, j); the wall's and the far field's half edges either side of a node. A
+// face's normal and sweep are its segments' sums; a node's dual area sums the segments of its
+// faces, in a fixed order: its i-edges (the one from node i - 1 first, but at i = 0 last), its
+// j-edges (from the row below first), then its wall or far-field half edges. Sums begin at zero.
 void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x0,
                           const std::vector<Vec2>& x1, double dt, NormalsAt normals_at, MovingFaces& out) {
-  FaceGeometry& g = out.faces;
-  clear_geometry(m, t, g);
-  out.areas.assign(x1.size(), 0.0);
-  std::vector<double>& area = out.areas;
-  const int nj = m.nj();
+  const int ni = m.ni(), nj = m.nj();
+  const std::size_t n_i_edges = static_cast<std::size_t>(t.n_i_edges);
   const double inv_dt = 1.0 / dt;
-  const bool at_end = normals_at == NormalsAt::end;
-  for_each_face_segment(m, x0, x1, out.scratch,
-                        [&](int kind, int k, const Vec2& p0, const Vec2& q0, const Vec2& p1, const Vec2& q1) {
-                          const Vec2 n_mid = right_normal(0.5 * ((q0 + q1) - (p0 + p1)));
-                          const Vec2 n1 = right_normal(q1 - p1);
-                          const Vec2 n = at_end ? n1 : n_mid;
-                          const double s = 0.5 * ((p1 - p0) + (q1 - q0)).dot(n_mid) * inv_dt;
-                          // Area of a polygon: 1/2 the sum of side midpoint . side normal.
-                          const double f = 0.25 * (p1 + q1).dot(n1);
-                          if (kind == 0) {
-                            g.edge_normal[k] += n;
-                            g.edge_sweep[k] += s;
-                            area[t.a[k]] += f;  // outward for a
-                            area[t.b[k]] -= f;
-                          } else if (kind == 1) {
-                            g.wall_normal[k] += n;
-                            g.wall_sweep[k] += s;
-                            area[m.node(k, 0)] += f;
-                          } else {
-                            g.far_normal[k] += n;
-                            g.far_sweep[k] += s;
-                            area[m.node(k, nj - 1)] += f;
-                          }
-                        });
+  const bool at_end = normals_at == NormalsAt::end, same = &x0 == &x1;
+  FaceScratch& sc = out.scratch;
+  cell_centroids(m, x1, sc.centroids1);
+  if (!same) cell_centroids(m, x0, sc.centroids0);
+  const std::vector<Vec2>& c1 = sc.centroids1;
+  const std::vector<Vec2>& cc0 = same ? c1 : sc.centroids0;
+  auto cell = [&](int i, int j) { return static_cast<std::size_t>(j) * ni + (i < 0 ? i + ni : i); };
+  FaceGeometry& g = out.faces;
+  g.edge_normal.resize(static_cast<std::size_t>(t.n_edges()));
+  g.edge_sweep.resize(static_cast<std::size_t>(t.n_edges()));
+  for (auto* v : {&g.wall_normal, &g.far_normal}) v->resize(static_cast<std::size_t>(ni));
+  for (auto* v : {&g.wall_sweep, &g.far_sweep}) v->resize(static_cast<std::size_t>(ni));
+  // The area shares of each face's two segments (0 where a segment is missing).
+  sc.area_share.resize(2 * (static_cast<std::size_t>(t.n_edges()) + 2 * static_cast<std::size_t>(ni)));
+  double* share = sc.area_share.data();
+  double* wall_share = share + 2 * static_cast<std::size_t>(t.n_edges());
+  double* far_share = wall_share + 2 * static_cast<std::size_t>(ni);
+  auto face = [&](const Segment* s1, const Segment* s2, Vec2& normal, double& sweep, double* f) {
+    Vec2 n(0.0, 0.0);
+    double w = 0.0;
+    f[0] = f[1] = 0.0;
+    if (s1) n += s1->n, w += s1->s, f[0] = s1->f;
+    if (s2) n += s2->n, w += s2->s, f[1] = s2->f;
+    normal = n;
+    sweep = w;
+  };
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      const std::size_t e = static_cast<std::size_t>(j) * ni + i;
+      const Index a = m.node(i, j), b = m.node(i + 1, j);
+      const Vec2 m0 = mid(x0, a, b), m1 = mid(x1, a, b);
+      Segment s1{}, s2{};
+      if (j > 0) s1 = segment(cc0[cell(i, j - 1)], m0, c1[cell(i, j - 1)], m1, inv_dt, at_end);
+      if (j < nj - 1) s2 = segment(m0, cc0[cell(i, j)], m1, c1[cell(i, j)], inv_dt, at_end);
+      face(j > 0 ? &s1 : nullptr, j < nj - 1 ? &s2 : nullptr, g.edge_normal[e], g.edge_sweep[e],
+           share + 2 * e);
+    }
+  for (int j = 0; j + 1 < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      const std::size_t e = n_i_edges + static_cast<std::size_t>(j) * ni + i;
+      const Index a = m.node(i, j), b = m.node(i, j + 1);
+      const Vec2 m0 = mid(x0, a, b), m1 = mid(x1, a, b);
+      const Segment s1 = segment(cc0[cell(i, j)], m0, c1[cell(i, j)], m1, inv_dt, at_end);
+      const Segment s2 = segment(m0, cc0[cell(i - 1, j)], m1, c1[cell(i - 1, j)], inv_dt, at_end);
+      face(&s1, &s2, g.edge_normal[e], g.edge_sweep[e], share + 2 * e);
+    }
+  for (int i = 0; i < ni; ++i) {  // the wall along increasing i, the far field along decreasing i
+    Index n = m.node(i, 0), nm = m.node(i - 1, 0), np = m.node(i + 1, 0);
+    Segment s1 = segment(mid(x0, nm, n), x0[n], mid(x1, nm, n), x1[n], inv_dt, at_end);
+    Segment s2 = segment(x0[n], mid(x0, n, np), x1[n], mid(x1, n, np), inv_dt, at_end);
+    face(&s1, &s2, g.wall_normal[i], g.wall_sweep[i], wall_share + 2 * i);
+    n = m.node(i, nj - 1), nm = m.node(i - 1, nj - 1), np = m.node(i + 1, nj - 1);
+    s1 = segment(mid(x0, np, n), x0[n], mid(x1, np, n), x1[n], inv_dt, at_end);
+    s2 = segment(x0[n], mid(x0, n, nm), x1[n], mid(x1, n, nm), inv_dt, at_end);
+    face(&s1, &s2, g.far_normal[i], g.far_sweep[i], far_share + 2 * i);
+  }
+  // The dual areas: + the shares of the faces a node is the a of, - those it is the b of.
+  out.areas.resize(x1.size());
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      const std::size_t e = static_cast<std::size_t>(j) * ni + i,
+                        before = static_cast<std::size_t>(j) * ni + (i > 0 ? i - 1 : ni - 1);
+      double area = 0.0;
+      const bool inner = j > 0, outer = j < nj - 1;
+      if (i > 0) {
+        if (inner) area -= share[2 * before];
+        if (outer) area -= share[2 * before + 1];
+      }
+      if (inner) area += share[2 * e];
+      if (outer) area += share[2 * e + 1];
+      if (i == 0) {
+        if (inner) area -= share[2 * before];
+        if (outer) area -= share[2 * before + 1];
+      }
+      if (inner) {
+        const std::size_t below = n_i_edges + static_cast<std::size_t>(j - 1) * ni + i;
+        area -= share[2 * below];
+        area -= share[2 * below + 1];
+      }
+      if (outer) {
+        const std::size_t up = n_i_edges + e;
+        area += share[2 * up];
+        area += share[2 * up + 1];
+      }
+      if (j == 0) area += wall_share[2 * i], area += wall_share[2 * i + 1];
+      if (j == nj - 1) area += far_share[2 * i], area += far_share[2 * i + 1];
+      out.areas[m.node(i, j)] = area;
+    }
 }
 
 MovingFaces compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x0,
@@ -155,23 +168,16 @@ FaceGeometry compute_face_motion(const OMesh& m, const EdgeTopology& t, const st
   return compute_moving_faces(m, t, x0, x1, dt, NormalsAt::midpoint).faces;
 }
 
+FaceGeometry compute_face_geometry(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x) {
+  MovingFaces still;
+  compute_moving_faces(m, t, x, x, 1.0, NormalsAt::end, still);
+  return std::move(still.faces);
+}
+
 std::vector<double> compute_dual_areas(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x) {
-  std::vector<double> area(x.size(), 0.0);
-  const int nj = m.nj();
-  FaceScratch scratch;
-  for_each_face_segment(m, x, x, scratch,
-                        [&](int kind, int k, const Vec2&, const Vec2&, const Vec2& p, const Vec2& q) {
-                          const double f = 0.25 * (p + q).dot(right_normal(q - p));
-                          if (kind == 0) {
-                            area[t.a[k]] += f;  // outward for a
-                            area[t.b[k]] -= f;
-                          } else if (kind == 1) {
-                            area[m.node(k, 0)] += f;
-                          } else {
-                            area[m.node(k, nj - 1)] += f;
-                          }
-                        });
-  return area;
+  MovingFaces still;
+  compute_moving_faces(m, t, x, x, 1.0, NormalsAt::end, still);
+  return std::move(still.areas);
 }
 
 void combine_bdf_sweeps(FaceGeometry& faces, const FaceGeometry* previous, double c_new, double c_prev) {

@@ -48,9 +48,11 @@ FaceGeometry compute_face_motion(const OMesh& mesh, const EdgeTopology& topo, co
 /// the normals at (x0 + x1) / 2 (NormalsAt::midpoint: the explicit stages') or at x1 (NormalsAt::end:
 /// the dual-time level's), and the dual areas at x1. One pass over the faces.
 enum class NormalsAt { midpoint, end };
-/// The cell centroids a walk over the faces computes (kept between calls: no allocation).
+/// What a walk over the faces computes on the way (kept between calls: no allocation): the cell
+/// centroids, and each face's two segments' shares of the dual areas.
 struct FaceScratch {
   std::vector<Vec2> centroids0, centroids1;
+  std::vector<double> area_share;
 };
 struct MovingFaces {
   FaceGeometry faces;
