@@ -102,7 +102,8 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
     if (!have_geometry || moved) {
       x_new = deformer_.positions(pose);
       // Into the scratch, then swapped in: the two sets of arrays take turns, nothing is allocated.
-      mesh::compute_moving_faces(mesh_, topo_, x_n, x_new, dt, mesh::NormalsAt::end, moving_);
+      mesh::compute_moving_faces(mesh_, topo_, x_n, x_new, dt, mesh::NormalsAt::end, moving_,
+                                 options_.parallel);
       std::swap(V_new, moving_.areas);
       std::swap(g, moving_.faces);
       mesh::combine_bdf_sweeps(g, bdf2 ? &sweep_prev : nullptr, c_new, c_prev);

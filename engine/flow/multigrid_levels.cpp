@@ -132,7 +132,8 @@ void CoarseLevels::begin_step(const std::vector<Vec2>* x_prev, const std::vector
 void CoarseLevels::move_to(const std::vector<Vec2>& x_new) {
   for (auto& c : levels_) {
     c->x = subset(x_new, c->finest_node);
-    mesh::compute_moving_faces(c->mesh, c->topo, c->x_n, c->x, step_.dt, mesh::NormalsAt::end, c->moving);
+    mesh::compute_moving_faces(c->mesh, c->topo, c->x_n, c->x, step_.dt, mesh::NormalsAt::end, c->moving,
+                               parallel_);
     std::swap(c->V, c->moving.areas);  // the two sets of arrays take turns: nothing is allocated
     std::swap(c->g, c->moving.faces);
     mesh::combine_bdf_sweeps(c->g, c->bdf2 ? &c->sweep_prev : nullptr, step_.c_new, step_.c_prev);

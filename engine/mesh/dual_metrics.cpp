@@ -23,11 +23,11 @@ namespace {
 // Rotation by -90 degrees: the normal to the right of a path segment d.
 inline Vec2 right_normal(const Vec2& d) { return {d.y(), -d.x()}; }
 
-// Cell centroids (mean of the four nodes) of cell (i, j) = nodes (i..i+1, j..j+1), at c[j * ni + i].
-void cell_centroids(const OMesh& m, const std::vector<Vec2>& x, std::vector<Vec2>& c) {
-  const int ni = m.ni(), nj = m.nj();
-  c.resize(static_cast<std::size_t>(ni) * (nj - 1));
-  for (int j = 0; j + 1 < nj; ++j) {
+// Cell centroids (mean of the four nodes) of cell (i, j) = nodes (i..i+1, j..j+1), at c[j * ni + i],
+// for the cells of rows [j0, j1) (c sized by the caller to ni (nj - 1)).
+void cell_centroids(const OMesh& m, const std::vector<Vec2>& x, std::vector<Vec2>& c, int j0, int j1) {
+  const int ni = m.ni();
+  for (int j = j0; j < j1; ++j) {
     const Vec2* row = x.data() + static_cast<std::size_t>(j) * ni;
     const Vec2* up = row + ni;
     for (int i = 0; i < ni; ++i) {
@@ -61,15 +61,24 @@ inline Vec2 mid(const std::vector<Vec2>& x, Index a, Index b) { return Vec2(0.5 
 // face's normal and sweep are its segments' sums; a node's dual area sums the segments of its
 // faces, in a fixed order: its i-edges (the one from node i - 1 first, but at i = 0 last), its
 // j-edges (from the row below first), then its wall or far-field half edges. Sums begin at zero.
+// Three loops over rows, each element computed once by the arithmetic above, so any split over
+// `parallel` gives the same bits: the centroids, the faces of each row (its i-edges and the j-edges
+// outwards from it; the wall and the far field with the first and the last row), the areas.
 void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x0,
-                          const std::vector<Vec2>& x1, double dt, NormalsAt normals_at, MovingFaces& out) {
+                          const std::vector<Vec2>& x1, double dt, NormalsAt normals_at, MovingFaces& out,
+                          ParallelRows* parallel) {
   const int ni = m.ni(), nj = m.nj();
   const std::size_t n_i_edges = static_cast<std::size_t>(t.n_i_edges);
   const double inv_dt = 1.0 / dt;
   const bool at_end = normals_at == NormalsAt::end, same = &x0 == &x1;
   FaceScratch& sc = out.scratch;
-  cell_centroids(m, x1, sc.centroids1);
-  if (!same) cell_centroids(m, x0, sc.centroids0);
+  const std::size_t n_cells = static_cast<std::size_t>(ni) * (nj - 1);
+  sc.centroids1.resize(n_cells);
+  if (!same) sc.centroids0.resize(n_cells);
+  for_rows(parallel, nj - 1, ni, [&](int, int j0, int j1) {
+    cell_centroids(m, x1, sc.centroids1, j0, j1);
+    if (!same) cell_centroids(m, x0, sc.centroids0, j0, j1);
+  });
   const std::vector<Vec2>& c1 = sc.centroids1;
   const std::vector<Vec2>& cc0 = same ? c1 : sc.centroids0;
   auto cell = [&](int i, int j) { return static_cast<std::size_t>(j) * ni + (i < 0 ? i + ni : i); };
@@ -92,7 +101,7 @@ void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vect
     normal = n;
     sweep = w;
   };
-  for (int j = 0; j < nj; ++j)
+  auto i_edges = [&](int j) {
     for (int i = 0; i < ni; ++i) {
       const std::size_t e = static_cast<std::size_t>(j) * ni + i;
       const Index a = m.node(i, j), b = m.node(i + 1, j);
@@ -103,7 +112,8 @@ void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vect
       face(j > 0 ? &s1 : nullptr, j < nj - 1 ? &s2 : nullptr, g.edge_normal[e], g.edge_sweep[e],
            share + 2 * e);
     }
-  for (int j = 0; j + 1 < nj; ++j)
+  };
+  auto j_edges = [&](int j) {
     for (int i = 0; i < ni; ++i) {
       const std::size_t e = n_i_edges + static_cast<std::size_t>(j) * ni + i;
       const Index a = m.node(i, j), b = m.node(i, j + 1);
@@ -112,48 +122,59 @@ void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vect
       const Segment s2 = segment(m0, cc0[cell(i - 1, j)], m1, c1[cell(i - 1, j)], inv_dt, at_end);
       face(&s1, &s2, g.edge_normal[e], g.edge_sweep[e], share + 2 * e);
     }
-  for (int i = 0; i < ni; ++i) {  // the wall along increasing i, the far field along decreasing i
-    Index n = m.node(i, 0), nm = m.node(i - 1, 0), np = m.node(i + 1, 0);
-    Segment s1 = segment(mid(x0, nm, n), x0[n], mid(x1, nm, n), x1[n], inv_dt, at_end);
-    Segment s2 = segment(x0[n], mid(x0, n, np), x1[n], mid(x1, n, np), inv_dt, at_end);
-    face(&s1, &s2, g.wall_normal[i], g.wall_sweep[i], wall_share + 2 * i);
-    n = m.node(i, nj - 1), nm = m.node(i - 1, nj - 1), np = m.node(i + 1, nj - 1);
-    s1 = segment(mid(x0, np, n), x0[n], mid(x1, np, n), x1[n], inv_dt, at_end);
-    s2 = segment(x0[n], mid(x0, n, nm), x1[n], mid(x1, n, nm), inv_dt, at_end);
-    face(&s1, &s2, g.far_normal[i], g.far_sweep[i], far_share + 2 * i);
-  }
+  };
+  auto boundary = [&](int j, bool wall) {  // the wall along increasing i, the far field along decreasing i
+    for (int i = 0; i < ni; ++i) {
+      const Index n = m.node(i, j), before = m.node(wall ? i - 1 : i + 1, j),
+                  after = m.node(wall ? i + 1 : i - 1, j);
+      const Segment s1 = segment(mid(x0, before, n), x0[n], mid(x1, before, n), x1[n], inv_dt, at_end);
+      const Segment s2 = segment(x0[n], mid(x0, n, after), x1[n], mid(x1, n, after), inv_dt, at_end);
+      face(&s1, &s2, (wall ? g.wall_normal : g.far_normal)[i], (wall ? g.wall_sweep : g.far_sweep)[i],
+           (wall ? wall_share : far_share) + 2 * i);
+    }
+  };
+  for_rows(parallel, nj, ni, [&](int, int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      i_edges(j);
+      if (j + 1 < nj) j_edges(j);
+    }
+    if (j0 == 0) boundary(0, true);
+    if (j1 == nj) boundary(nj - 1, false);
+  });
   // The dual areas: + the shares of the faces a node is the a of, - those it is the b of.
   out.areas.resize(x1.size());
-  for (int j = 0; j < nj; ++j)
-    for (int i = 0; i < ni; ++i) {
-      const std::size_t e = static_cast<std::size_t>(j) * ni + i,
-                        before = static_cast<std::size_t>(j) * ni + (i > 0 ? i - 1 : ni - 1);
-      double area = 0.0;
-      const bool inner = j > 0, outer = j < nj - 1;
-      if (i > 0) {
-        if (inner) area -= share[2 * before];
-        if (outer) area -= share[2 * before + 1];
+  for_rows(parallel, nj, ni, [&](int, int j0, int j1) {
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const std::size_t e = static_cast<std::size_t>(j) * ni + i,
+                          before = static_cast<std::size_t>(j) * ni + (i > 0 ? i - 1 : ni - 1);
+        double area = 0.0;
+        const bool inner = j > 0, outer = j < nj - 1;
+        if (i > 0) {
+          if (inner) area -= share[2 * before];
+          if (outer) area -= share[2 * before + 1];
+        }
+        if (inner) area += share[2 * e];
+        if (outer) area += share[2 * e + 1];
+        if (i == 0) {
+          if (inner) area -= share[2 * before];
+          if (outer) area -= share[2 * before + 1];
+        }
+        if (inner) {
+          const std::size_t below = n_i_edges + static_cast<std::size_t>(j - 1) * ni + i;
+          area -= share[2 * below];
+          area -= share[2 * below + 1];
+        }
+        if (outer) {
+          const std::size_t up = n_i_edges + e;
+          area += share[2 * up];
+          area += share[2 * up + 1];
+        }
+        if (j == 0) area += wall_share[2 * i], area += wall_share[2 * i + 1];
+        if (j == nj - 1) area += far_share[2 * i], area += far_share[2 * i + 1];
+        out.areas[m.node(i, j)] = area;
       }
-      if (inner) area += share[2 * e];
-      if (outer) area += share[2 * e + 1];
-      if (i == 0) {
-        if (inner) area -= share[2 * before];
-        if (outer) area -= share[2 * before + 1];
-      }
-      if (inner) {
-        const std::size_t below = n_i_edges + static_cast<std::size_t>(j - 1) * ni + i;
-        area -= share[2 * below];
-        area -= share[2 * below + 1];
-      }
-      if (outer) {
-        const std::size_t up = n_i_edges + e;
-        area += share[2 * up];
-        area += share[2 * up + 1];
-      }
-      if (j == 0) area += wall_share[2 * i], area += wall_share[2 * i + 1];
-      if (j == nj - 1) area += far_share[2 * i], area += far_share[2 * i + 1];
-      out.areas[m.node(i, j)] = area;
-    }
+  });
 }
 
 MovingFaces compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x0,

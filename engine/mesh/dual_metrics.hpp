@@ -15,6 +15,7 @@
 // normals and sweeps, so a uniform flow stays uniform on any moving mesh to round-off.
 #include <vector>
 
+#include "engine/core/parallel_rows.hpp"
 #include "engine/core/types.hpp"
 #include "engine/mesh/o_mesh.hpp"
 
@@ -61,9 +62,11 @@ struct MovingFaces {
 };
 MovingFaces compute_moving_faces(const OMesh& mesh, const EdgeTopology& topo, const std::vector<Vec2>& x0,
                                  const std::vector<Vec2>& x1, double dt, NormalsAt normals_at);
-/// The same into `out`, reusing its storage (the dual-time sub-iterations move the mesh each time).
+/// The same into `out`, reusing its storage (the dual-time sub-iterations move the mesh each time),
+/// its loops split over grid rows on `parallel` (nullptr: serial; the same bits on any).
 void compute_moving_faces(const OMesh& mesh, const EdgeTopology& topo, const std::vector<Vec2>& x0,
-                          const std::vector<Vec2>& x1, double dt, NormalsAt normals_at, MovingFaces& out);
+                          const std::vector<Vec2>& x1, double dt, NormalsAt normals_at, MovingFaces& out,
+                          ParallelRows* parallel = nullptr);
 /// The BDF sweeps of a dual-time step, in place: s = c_new s(n -> n+1) - c_prev s(n-1 -> n) for
 /// every face (`previous` null: BDF1, s = c_new s(n -> n+1)); the GCL of BDF2 holds with these.
 void combine_bdf_sweeps(FaceGeometry& faces, const FaceGeometry* previous, double c_new, double c_prev);

@@ -15,6 +15,7 @@
 
 #include "engine/flow/euler_solver.hpp"
 #include "engine/flow/residual_smoothing.hpp"
+#include "engine/mesh/deformation.hpp"
 #include "server/parallel/row_thread_pool.hpp"
 
 namespace flutterlab::flow {
@@ -227,6 +228,33 @@ TEST(ParallelRows, WorkFusedIntoTheResidualRunsOnceOnEveryRowAroundItsEvaluation
     EXPECT_EQ(std::memcmp(out.dissipation.data(), expected.dissipation.data(), U.size() * sizeof(Conserved)),
               0);
     EXPECT_EQ(std::memcmp(seen.data(), expected.flux.data(), U.size() * sizeof(Conserved)), 0);
+  }
+}
+
+// The mesh motion of a dual-time sub-iteration (normals, sweeps, dual areas of the moving mesh) is
+// the serial one to the bit on 2 and 3 threads, split down to a row per chunk.
+TEST(ParallelRows, MovingFacesAreBitIdenticalOnAnySplit) {
+  const auto af = geometry::Airfoil::from_name("NACA64A006");
+  const mesh::OMesh m = mesh::make_o_mesh(af, mesh::o_mesh_preset("coarse"));
+  const mesh::EdgeTopology t = mesh::make_edge_topology(m);
+  const mesh::MeshDeformer d(m, af, {0.4, 0.75});
+  const std::vector<Vec2> x0 = d.positions({0.02, 0.03, 0.05}), x1 = d.positions({-0.05, 0.10, -0.12});
+  mesh::MovingFaces serial;
+  mesh::compute_moving_faces(m, t, x0, x1, 0.3, mesh::NormalsAt::end, serial);
+  auto same = [](const auto& a, const auto& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
+  };
+  for (int threads : {2, 3}) {
+    server::RowThreadPool pool(threads, 1, false);
+    mesh::MovingFaces split;
+    mesh::compute_moving_faces(m, t, x0, x1, 0.3, mesh::NormalsAt::end, split, &pool);
+    EXPECT_TRUE(same(serial.areas, split.areas)) << threads;
+    EXPECT_TRUE(same(serial.faces.edge_normal, split.faces.edge_normal)) << threads;
+    EXPECT_TRUE(same(serial.faces.edge_sweep, split.faces.edge_sweep)) << threads;
+    EXPECT_TRUE(same(serial.faces.wall_normal, split.faces.wall_normal)) << threads;
+    EXPECT_TRUE(same(serial.faces.wall_sweep, split.faces.wall_sweep)) << threads;
+    EXPECT_TRUE(same(serial.faces.far_normal, split.faces.far_normal)) << threads;
+    EXPECT_TRUE(same(serial.faces.far_sweep, split.faces.far_sweep)) << threads;
   }
 }
 
