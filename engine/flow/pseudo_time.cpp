@@ -96,25 +96,42 @@ struct RowNodes {
   std::size_t operator()(int j) const { return static_cast<std::size_t>(j) * ni; }
 };
 
-// The residual evaluation of a stage with the node-by-node work `before` (it may write U's rows)
-// and `after` (it reads the rows' residual) fused into its row passes (EulerResidual::RowWork).
-template <class Before, class After>
-void evaluate_fused(const PseudoTimeProblem& p, const std::vector<Conserved>& U, bool with_dissipation,
-                    Residual& res, bool with_spectral_radius, Before&& before, After&& after) {
-  const ChunkFunction b(before), a(after);
-  p.residual->evaluate(U, *p.geometry, with_dissipation, res, with_spectral_radius, {&b, &a});
+// The left-hand side R(U) + c_new V U / dt + s of nodes [n0, n1), from the residual's arrays.
+FLUTTERLAB_VECTOR_CLONES void left_hand_side(const std::vector<Conserved>& U, const PseudoTimeProblem& p,
+                                             const Residual& res, std::vector<Conserved>& R, std::size_t n0,
+                                             std::size_t n1) {
+  const std::vector<double>& V = *p.V;
+  for (std::size_t n = n0; n < n1; ++n) {
+    const double w = p.time.active() ? p.time.c_new * V[n] / p.time.dt : 0.0;
+    for (int q = 0; q < 4; ++q) {
+      double r = res.flux[n][q] - res.dissipation[n][q];
+      if (p.time.active()) r += w * U[n][q];
+      if (p.source) r += (*p.source)[n][q];
+      R[n][q] = r;
+    }
+  }
 }
 
-// The left-hand side after a step (pseudo_time_step_and_residual): R, res and the work of the
-// caller fused into the residual's rows; nullptr: none.
+// Where a step's caller wants the left-hand side at the step's result (pseudo_time_step_and_residual);
+// R null: nowhere.
 struct ResidualAfter {
   Residual* res = nullptr;
   std::vector<Conserved>* R = nullptr;
-  const EulerResidual::RowWork* also = nullptr;  // its `after` only (its `before` is the step's)
 };
 
-void residual_with(const std::vector<Conserved>& U, const PseudoTimeProblem& p, const ResidualAfter& out,
-                   const ChunkFunction* before);
+// pseudo_time_residual with `before` (may be null) ahead of each chunk's rows and `after` (may be
+// null) once the chunk's rows of R are done.
+void residual_with(const std::vector<Conserved>& U, const PseudoTimeProblem& p, Residual& res,
+                   std::vector<Conserved>& R, const ChunkFunction* before, const ChunkFunction* after) {
+  R.resize(U.size());
+  const RowNodes nodes{static_cast<std::size_t>(p.residual->mesh().ni())};
+  auto rows = [&](int chunk, int j0, int j1) {
+    left_hand_side(U, p, res, R, nodes(j0), nodes(j1));
+    if (after) (*after)(chunk, j0, j1);
+  };
+  const ChunkFunction a(rows);
+  p.residual->evaluate(U, *p.geometry, true, res, true, {before, &a});
+}
 
 // The stage loops of both forms, fused into the residuals' row passes: stage k's residual runs
 // with the update of stage k - 1 (stage 0: `start`) ahead of its rows and the stage's own
@@ -136,13 +153,14 @@ void stages(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScr
       stage(k, nodes(j0), nodes(j1));
       if (p.smoothing) p.smoothing->smooth_rings(s.R, j0, j1);
     };
-    evaluate_fused(p, U, dissipation_at(p, k), s.res, k == 0, before, after);
+    const ChunkFunction b(before), a(after);
+    p.residual->evaluate(U, *p.geometry, dissipation_at(p, k), s.res, k == 0, {&b, &a});
     if (p.smoothing) p.smoothing->smooth_rays(s.R, p.residual->parallel());
   }
   auto last = [&](int, int j0, int j1) { update(RungeKutta5::n_stages - 1, nodes(j0), nodes(j1)); };
   if (then.R) {
     const ChunkFunction f(last);
-    residual_with(U, p, then, &f);
+    residual_with(U, p, *then.res, *then.R, &f, nullptr);
   } else {
     const mesh::OMesh& m = p.residual->mesh();
     for_rows(p.residual->parallel(), m.nj(), m.ni(), last);
@@ -225,21 +243,6 @@ double dual_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, Pse
   return rms_of_squares(s.square);
 }
 
-FLUTTERLAB_VECTOR_CLONES void left_hand_side(const std::vector<Conserved>& U, const PseudoTimeProblem& p,
-                                             const Residual& res, std::vector<Conserved>& R, std::size_t n0,
-                                             std::size_t n1) {
-  const std::vector<double>& V = *p.V;
-  for (std::size_t n = n0; n < n1; ++n) {
-    const double w = p.time.active() ? p.time.c_new * V[n] / p.time.dt : 0.0;
-    for (int q = 0; q < 4; ++q) {
-      double r = res.flux[n][q] - res.dissipation[n][q];
-      if (p.time.active()) r += w * U[n][q];
-      if (p.source) r += (*p.source)[n][q];
-      R[n][q] = r;
-    }
-  }
-}
-
 }  // namespace
 
 double rms_density(const std::vector<Conserved>& R, const std::vector<double>& V) {
@@ -254,32 +257,13 @@ double pseudo_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, P
 
 double pseudo_time_step_and_residual(std::vector<Conserved>& U, const PseudoTimeProblem& p,
                                      PseudoTimeScratch& s, Residual& res, std::vector<Conserved>& R) {
-  const ResidualAfter then{&res, &R, nullptr};
+  const ResidualAfter then{&res, &R};
   return p.time.active() ? dual_time_step(U, p, s, then) : steady_step(U, p, s, then);
 }
 
 void pseudo_time_residual(const std::vector<Conserved>& U, const PseudoTimeProblem& p, Residual& res,
-                          std::vector<Conserved>& R) {
-  residual_with(U, p, {&res, &R, nullptr}, nullptr);
-}
-
-void pseudo_time_residual(const std::vector<Conserved>& U, const PseudoTimeProblem& p, Residual& res,
                           std::vector<Conserved>& R, const EulerResidual::RowWork& fused) {
-  residual_with(U, p, {&res, &R, &fused}, fused.before);
+  residual_with(U, p, res, R, fused.before, fused.after);
 }
-
-namespace {
-void residual_with(const std::vector<Conserved>& U, const PseudoTimeProblem& p, const ResidualAfter& out,
-                   const ChunkFunction* before) {
-  out.R->resize(U.size());
-  const RowNodes nodes{static_cast<std::size_t>(p.residual->mesh().ni())};
-  auto after = [&](int chunk, int j0, int j1) {
-    left_hand_side(U, p, *out.res, *out.R, nodes(j0), nodes(j1));
-    if (out.also && out.also->after) (*out.also->after)(chunk, j0, j1);
-  };
-  const ChunkFunction a(after);
-  p.residual->evaluate(U, *p.geometry, true, *out.res, true, {before, &a});
-}
-}  // namespace
 
 }  // namespace flutterlab::flow

@@ -63,15 +63,11 @@ double rms_density(const std::vector<Conserved>& R, const std::vector<double>& V
 double pseudo_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, PseudoTimeScratch& s);
 
 /// The whole left-hand side at U, R(U) + c_new V U / dt + s (dissipation included), into R;
-/// `res` is the residual's scratch.
+/// `res` is the residual's scratch. The caller's node-by-node work may be fused into its row
+/// passes: `fused.before` ahead of a chunk's rows (it may write U's rows), `fused.after` once R's
+/// rows are done (EulerResidual::RowWork).
 void pseudo_time_residual(const std::vector<Conserved>& U, const PseudoTimeProblem& p, Residual& res,
-                          std::vector<Conserved>& R);
-
-/// The same with the caller's node-by-node work fused into its row passes: `fused.before` ahead
-/// of a chunk's rows (it may write U's rows), `fused.after` once R's rows are done
-/// (EulerResidual::RowWork).
-void pseudo_time_residual(const std::vector<Conserved>& U, const PseudoTimeProblem& p, Residual& res,
-                          std::vector<Conserved>& R, const EulerResidual::RowWork& fused);
+                          std::vector<Conserved>& R, const EulerResidual::RowWork& fused = {});
 
 /// pseudo_time_step, then pseudo_time_residual at the new U, the step's last update fused into
 /// the residual's loops: the same bits as the two calls, in fewer parallel regions.

@@ -141,37 +141,28 @@ void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vect
     if (j0 == 0) boundary(0, true);
     if (j1 == nj) boundary(nj - 1, false);
   });
-  // The dual areas: + the shares of the faces a node is the a of, - those it is the b of.
+  // The dual areas: + the shares of the faces a node is the a of, - those it is the b of (the
+  // subtraction of a share is the addition of its negation, bit for bit).
   out.areas.resize(x1.size());
   for_rows(parallel, nj, ni, [&](int, int j0, int j1) {
     for (int j = j0; j < j1; ++j)
       for (int i = 0; i < ni; ++i) {
+        const bool inner = j > 0, outer = j < nj - 1;
+        double area = 0.0;
+        // Face k's segments that exist (an i-edge of the wall or far-field row has one).
+        auto add = [&](std::size_t k, double sign, bool first, bool second) {
+          if (first) area += sign * share[2 * k];
+          if (second) area += sign * share[2 * k + 1];
+        };
         const std::size_t e = static_cast<std::size_t>(j) * ni + i,
                           before = static_cast<std::size_t>(j) * ni + (i > 0 ? i - 1 : ni - 1);
-        double area = 0.0;
-        const bool inner = j > 0, outer = j < nj - 1;
-        if (i > 0) {
-          if (inner) area -= share[2 * before];
-          if (outer) area -= share[2 * before + 1];
-        }
-        if (inner) area += share[2 * e];
-        if (outer) area += share[2 * e + 1];
-        if (i == 0) {
-          if (inner) area -= share[2 * before];
-          if (outer) area -= share[2 * before + 1];
-        }
-        if (inner) {
-          const std::size_t below = n_i_edges + static_cast<std::size_t>(j - 1) * ni + i;
-          area -= share[2 * below];
-          area -= share[2 * below + 1];
-        }
-        if (outer) {
-          const std::size_t up = n_i_edges + e;
-          area += share[2 * up];
-          area += share[2 * up + 1];
-        }
-        if (j == 0) area += wall_share[2 * i], area += wall_share[2 * i + 1];
-        if (j == nj - 1) area += far_share[2 * i], area += far_share[2 * i + 1];
+        if (i > 0) add(before, -1.0, inner, outer);
+        add(e, 1.0, inner, outer);
+        if (i == 0) add(before, -1.0, inner, outer);
+        if (inner) add(n_i_edges + e - static_cast<std::size_t>(ni), -1.0, true, true);
+        if (outer) add(n_i_edges + e, 1.0, true, true);
+        if (j == 0) add(static_cast<std::size_t>(t.n_edges()) + i, 1.0, true, true);
+        if (j == nj - 1) add(static_cast<std::size_t>(t.n_edges() + ni) + i, 1.0, true, true);
         out.areas[m.node(i, j)] = area;
       }
   });
