@@ -2081,7 +2081,9 @@ components:
               default: 0
               x-unit: h/b
             alpha_deg:
-              description: "Initial pitch (positive nose up). Unit: deg."
+              description: "Initial pitch (positive nose up). The disturbance of kind response and of an Euler flutter
+                search's trials: from rest (every initial field 0) a response has no motion to fit, so such a
+                search's trials start from 1 deg (with a note). Unit: deg."
               type: number
               minimum: -20
               maximum: 20

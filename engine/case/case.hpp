@@ -110,6 +110,12 @@ struct InitialSpec {
   double alpha_rate_deg = 0.0;  // d(alpha)/d(tau), deg
   double beta_rate_deg = 0.0;
 };
+/// Every initial field zero: a free response from this state has no motion to measure (the Euler
+/// flow's round-off aside).
+inline bool at_rest(const InitialSpec& i) {
+  return i.xi == 0.0 && i.alpha_deg == 0.0 && i.beta_deg == 0.0 && i.xi_rate == 0.0 &&
+         i.alpha_rate_deg == 0.0 && i.beta_rate_deg == 0.0;
+}
 
 /// Flap actuator (paper, "Active Control Studies"): first order + rate limit + position limit.
 struct ActuatorSpec {

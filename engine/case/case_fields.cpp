@@ -329,7 +329,9 @@ std::vector<FieldSpec> make_case_fields() {
   f.push_back(number("initial.xi", &Case::initial, &InitialSpec::xi, "h/b", between(-1, 1),
                      "Initial plunge, semichords (positive down)."));
   f.push_back(number("initial.alpha_deg", &Case::initial, &InitialSpec::alpha_deg, "deg", between(-20, 20),
-                     "Initial pitch (positive nose up)."));
+                     "Initial pitch (positive nose up). The disturbance of kind response and of an Euler "
+                     "flutter search's trials: from rest (every initial field 0) a response has no motion to "
+                     "fit, so such a search's trials start from 1 deg (with a note)."));
   f.push_back(number("initial.beta_deg", &Case::initial, &InitialSpec::beta_deg, "deg", between(-30, 30),
                      "Initial flap angle (positive trailing edge down)."));
   f.push_back(number("initial.xi_rate", &Case::initial, &InitialSpec::xi_rate, "1/tau", between(-1, 1),

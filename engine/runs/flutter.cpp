@@ -82,7 +82,11 @@ void add_static_divergence(const simulation::Case& c, const analysis::StaticDive
 // Euler: bracketed by coupled responses at trial speeds (root finding on their growth rate), from
 // 0.6 and 1.0 times the case's Ubar, in rounds of two trials that run side by side when the run has
 // two threads for tasks (parallel_points.hpp; the same trials and result either way).
-FlutterResult run_flutter_by_responses(const simulation::Case& c, const RunControl& control) {
+FlutterResult run_flutter_by_responses(const simulation::Case& case_in, const RunControl& control) {
+  // A trial from rest has no motion to fit: such a case's trials start from the paper's disturbance.
+  simulation::Case c = case_in;
+  const bool from_rest = simulation::at_rest(c.initial);
+  if (from_rest) c.initial.alpha_deg = flutter_trial_alpha_deg;
   analysis::BracketOptions o;
   o.ubar_low = 0.6 * c.speed.ubar;
   o.ubar_high = c.speed.ubar;
@@ -128,6 +132,10 @@ FlutterResult run_flutter_by_responses(const simulation::Case& c, const RunContr
       },
       o);
   FlutterResult r;
+  if (from_rest)
+    r.notes.push_back("initial is at rest: the trial responses started from " +
+                      general_text(flutter_trial_alpha_deg, 3) +
+                      " deg of pitch (initial.alpha_deg), the paper's disturbance; set initial for another.");
   r.point = flutter_point(c, b.found, b.ubar, b.frequency_ratio);
   simulation::ResultTable t;
   t.name = "trials";

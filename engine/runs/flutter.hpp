@@ -10,6 +10,9 @@
 namespace flutterlab::runs {
 /// The most trial responses of an Euler flutter search (analysis::BracketOptions::max_evaluations).
 inline constexpr int flutter_trials_at_most = 12;
+/// The trials' initial pitch (deg) of an Euler flutter search whose case starts at rest (every
+/// initial field 0, where a response has no motion to fit): the paper's 1 deg.
+inline constexpr double flutter_trial_alpha_deg = 1.0;
 
 FlutterResult run_flutter(const simulation::Case& c, const RunControl& control);
 

@@ -136,7 +136,13 @@ ResponseResult simulate_response(const Case& c, const RunControl& control, Stead
     r.notes.push_back(
         "Theodorsen aerodynamics (R. T. Jones' two-lag finite-state form) are incompressible: the response "
         "does not depend on flow.mach or the airfoil's thickness.");
-  r.damping = analysis::response_damping(h, r.notes);
+  if (at_rest(c.initial))
+    r.notes.push_back(
+        "The section starts at rest (every initial field 0) and nothing disturbs it: there is no motion "
+        "to fit (an Euler flow's round-off aside), so no damping estimate. Set initial.alpha_deg (for "
+        "example 1) for a response that measures the damping.");
+  else
+    r.damping = analysis::response_damping(h, r.notes);
   if (checks_time_resolution(c) && r.damping.frequency_ratio && std::isfinite(*r.damping.frequency_ratio) &&
       *r.damping.frequency_ratio > 0.0) {
     const double per_cycle = r.steps_per_tbar / *r.damping.frequency_ratio;

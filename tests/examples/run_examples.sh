@@ -55,7 +55,9 @@ grep -q "pitch_frequency_hz: computed 2.067, paper printed 2.06" <<<"$printed"
 printed="$(python3 flutter_boundary.py "$url" 0.8 2>/dev/null)"
 echo "$printed"
 grep -q "^mach,flutter_ubar,flutter_frequency_ratio" <<<"$printed"
-grep -Eq "^ +0\.8000 +[0-9]+\.[0-9]{4} +0\.[0-9]{4}$" <<<"$printed"
+# The pitch-plunge flutter (Ubar 2.33, frequency ratio 0.44 on the coarse mesh), not a fit of
+# round-off: the request has no initial disturbance, so the search's trials start from 1 deg.
+grep -Eq "^ +0\.8000 +2\.[0-9]{4} +0\.4[0-9]{3}$" <<<"$printed"
 
 # 5. The three tasks with curl (the same server: task 3's case is computed already, task 2's too).
 printed="$(bash three_tasks.sh "$url" theodorsen 0.8 2>/dev/null)"
