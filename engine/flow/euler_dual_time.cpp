@@ -95,8 +95,10 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
   InnerConvergence out;
   double first = 0.0;
   bool at_floor = false;
+  IterateOrigin origin = extrapolate ? IterateOrigin::extrapolation : IterateOrigin::previous_level;
   for (int s = 0; s < inner.max_iterations; ++s) {
-    const SectionPose next = on_sub(SubiterationInfo{s, t_ + dt, loads_of(U_, x_new, pose)});
+    const SectionPose next = on_sub(SubiterationInfo{s, t_ + dt, loads_of(U_, x_new, pose), origin});
+    origin = IterateOrigin::iterated;
     const bool moved = !mesh::same_position(next, pose);
     pose = next;
     if (!have_geometry || moved) {
@@ -125,6 +127,7 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
       // from step to step, which it would amplify): this step starts again from U_n.
       U_ = U_n;
       extrapolate = false;
+      origin = IterateOrigin::previous_level;
       out.iterations = 1;
       continue;
     }

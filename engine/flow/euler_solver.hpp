@@ -20,10 +20,11 @@
 //     and returns the pose of q(k); the solver moves the mesh to it and does its own stage. So flow
 //     and structure are one Runge-Kutta integration of the coupled system (paper Eqs. 8-9).
 //  3. Dual time (BDF2): flow.step_dual_time(dt, n_sub, on_subiteration). Before every pseudo-time
-//     iteration the solver calls on_subiteration(SubiterationInfo{s, t_new, loads}) with the loads
-//     of the current iterate of the new time level; the callback solves the structure's BDF2 (or
-//     other implicit) step with them and returns the new pose. Structure and flow are thus strongly
-//     coupled within the time step.
+//     iteration the solver calls on_subiteration(SubiterationInfo{s, t_new, loads, origin}) with the
+//     loads of the current iterate of the new time level and what that iterate is (`origin`: the
+//     step's start, U_n or 2 U_n - U_n-1, or iterated at the last pose returned); the callback
+//     solves the structure's BDF2 (or other implicit) step with them and returns the new pose.
+//     Structure and flow are thus strongly coupled within the time step.
 //  4. flow.loads(), flow.surface(), flow.time(), flow.pose() between steps. loads().cm_ea is about
 //     SolverOptions::pitch_axis_x (set it to the elastic axis, x/c = (1 + a_h) / 2), ch about the
 //     hinge (SolverOptions::hinge_x = (1 + c_beta) / 2); all coefficients per q_inf c (c^2).
@@ -126,10 +127,16 @@ struct StageInfo {
 };
 using StageCallback = std::function<SectionPose(const StageInfo&)>;
 
+/// What the current iterate of a dual-time step is, so that the structure knows which pose its
+/// loads belong to: the result of pseudo-time iterations at the pose last returned, the flow at t_n
+/// (a step's start from U_n, or a start again from it), or the extrapolation 2 U_n - U_n-1.
+enum class IterateOrigin { iterated, previous_level, extrapolation };
+
 struct SubiterationInfo {
   int subiteration;           // 0..n-1
   double t_new;               // t_n + dt
   const SectionLoads& loads;  // of the current iterate
+  IterateOrigin origin = IterateOrigin::iterated;
 };
 using SubiterationCallback = std::function<SectionPose(const SubiterationInfo&)>;
 

@@ -207,11 +207,11 @@ class EulerAeroModel final : public AerodynamicModel {
     if (steps_ < 2 || steps_ % std::max(1, steps_per_tbar_) == 0)
       predictor_.J = subiteration_load_response(dtau);
     ++steps_;
-    SectionState next = state_;  // the first sub-iteration's loads are the flow at n
+    SectionState next = state_;  // the estimate of the new level; before the first sub-iteration, q_n
     structure::LoadPredictor predictor = predictor_;
     tally_.add(solver_.step_dual_time(dtau * t_per_tau_, inner_, [&](const flow::SubiterationInfo& info) {
       const Eigen::Vector3d load = section_.generalized_load(coefficients(info.loads));
-      predictor.q_about = next.q;
+      predictor.q_about = iterate_coordinates(info.origin, state_, previous_, next);
       next = have_previous_
                  ? section_.bdf2_step(state_, previous_, load, dtau, flap_new, &predictor)
                  : section_.bdf2_step(state_, state_, load, 1.5 * dtau, flap_new, &predictor);  // BDF1
@@ -270,6 +270,20 @@ class EulerAeroModel final : public AerodynamicModel {
 };
 
 }  // namespace
+
+Eigen::Vector3d iterate_coordinates(flow::IterateOrigin origin, const structure::SectionState& now,
+                                    const structure::SectionState& previous,
+                                    const structure::SectionState& last) {
+  switch (origin) {
+    case flow::IterateOrigin::previous_level:
+      return now.q;
+    case flow::IterateOrigin::extrapolation:
+      return 2.0 * now.q - previous.q;
+    case flow::IterateOrigin::iterated:
+      break;
+  }
+  return last.q;
+}
 
 double euler_preferred_dtau(bool dual_time, int steps_per_tbar, double stable_dtau) {
   if (dual_time) return 2.0 * pi / std::max(1, steps_per_tbar);

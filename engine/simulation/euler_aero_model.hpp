@@ -33,8 +33,21 @@
 
 #include "engine/core/progress.hpp"
 #include "engine/simulation/coupled_run.hpp"
+#include "engine/structure/section_state.hpp"
+
+namespace flutterlab::flow {
+enum class IterateOrigin;
+}
 
 namespace flutterlab::simulation {
+
+/// The section's coordinates that a dual-time iterate's loads belong to, the predictor's q_about
+/// (structure::LoadPredictor, whose J is the loads' response to a move from there): q_n for the
+/// step's start from U_n (or a start again from it), 2 q_n - q_n-1 for the start from the flow's
+/// extrapolation 2 U_n - U_n-1, else `last`, the estimate the flow was last iterated at.
+Eigen::Vector3d iterate_coordinates(flow::IterateOrigin origin, const structure::SectionState& now,
+                                    const structure::SectionState& previous,
+                                    const structure::SectionState& last);
 
 /// The Euler model of case `c` (airfoil, mesh, flow, numerics, structure, speed), flap free or
 /// driven; the steady start is solved here at the case's initial pose (and again in initialize if

@@ -8,12 +8,14 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "engine/analysis/flutter_boundary.hpp"
 #include "engine/case/case_section.hpp"
 #include "engine/case/presets.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/flow/euler_solver.hpp"
 #include "engine/runs/closed_loop.hpp"
 #include "engine/runs/flutter.hpp"
 #include "engine/runs/response.hpp"
@@ -159,12 +161,24 @@ TEST(EulerCoupling, ExplicitAndDualTimeSchemesGiveTheSameResponse) {
 // The paper's light flap (r_beta^2 = 0.0036) at mu 26.4885, M 0.3, Ubar 3.0: plain Gauss-Seidel
 // sub-iterations diverged here within the first step (the flap angle flipped sign and grew ~1.5x per
 // sub-iteration, the flow failing at tbar ~1). With the measured predictor the dual-time response
-// runs and grows smoothly at the bending-torsion frequency, like Theodorsen's above its flutter speed.
+// runs and grows smoothly at the bending-torsion frequency, like Theodorsen's above its flutter speed,
+// and at the default inner drop as with a 6-order one. The record runs until the pitch passes the
+// trial's stop angle (about tbar 2.5): the fit of the first 2 tbar alone is ill-conditioned here
+// (two modes; inner iterations that moved the pitch history by 0.04 % of its peak moved that fit's
+// growth rate from 0.93 to 0.31, where the whole record gives 0.97 for both).
 TEST(EulerCoupling, DualTimeSubiterationsConvergeOnTheLightFlapAboveFlutter) {
   sim::Case c = coarse_euler_64a006(0.3, 3.0, sim::TimeScheme::dual_time);
   c.structure.mu = 26.4885;
-  c.timeline.tbar_end = 2.0;
+  c.timeline.tbar_end = 4.0;
   const an::ResponseEstimate euler = runs::response_estimate(c, 3.0);
+  sim::Case tight = c;
+  tight.numerics.subiteration_drop_orders = 6.0;
+  tight.numerics.subiterations = 200;
+  const an::ResponseEstimate converged = runs::response_estimate(tight, 3.0);
+  std::printf("growth per tbar at the default inner drop %+.4f, at 6 orders %+.4f\n",
+              euler.growth_rate_per_tbar, converged.growth_rate_per_tbar);
+  EXPECT_NEAR(euler.growth_rate_per_tbar, converged.growth_rate_per_tbar,
+              0.02 * converged.growth_rate_per_tbar);
   sim::Case t = c;
   t.flow.aero_model = sim::AeroModel::theodorsen;
   const an::ResponseEstimate theodorsen = runs::response_estimate(t, 3.0);
@@ -176,6 +190,57 @@ TEST(EulerCoupling, DualTimeSubiterationsConvergeOnTheLightFlapAboveFlutter) {
   EXPECT_GT(euler.growth_rate_per_tbar, 0.5 * theodorsen.growth_rate_per_tbar);
   EXPECT_LT(euler.growth_rate_per_tbar, 1.5 * theodorsen.growth_rate_per_tbar);
   EXPECT_NEAR(euler.frequency_ratio / theodorsen.frequency_ratio, 1.0, 0.1);
+}
+
+// The predictor's q_about is the pose the iterate's loads belong to (simulation::iterate_coordinates).
+// A model flow whose loads are linear in the pose its iterate reflects, Q = J q_iterate: U_n reflects
+// q_n, the extrapolation 2 U_n - U_n-1 reflects 2 q_n - q_n-1, an iterate after sub-iterations the
+// last estimate. With the exact J the first structural solve from any of them is then the monolithic
+// BDF2 step (J moved to the left), over generated states and Jacobians; taking q_about = q_n for the
+// extrapolated start (what the model did before 24 December 2026) misses it by J (q_n - q_n-1).
+TEST(EulerCoupling, PredictorAboutTheIteratesPoseMakesTheFirstSubiterationTheMonolithicStep) {
+  sim::Case c = sim::find_preset("open_loop_64a006")->value;
+  const st::SectionDynamics d(sim::section_parameters(c), 2.5, st::FlapMode::free);
+  const double dtau = 2.0 * pi / 40.0;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto vec = [&](double scale) { return Eigen::Vector3d(scale * u(rng), scale * u(rng), scale * u(rng)); };
+  double worst = 0.0, old_choice_smallest = 1e300;
+  for (int k = 0; k < 50; ++k) {
+    st::SectionState now, previous, last;
+    now.q = vec(0.02);
+    now.q_rate = vec(0.01);
+    previous.q = now.q - dtau * now.q_rate + vec(1e-4);
+    previous.q_rate = now.q_rate + vec(1e-3);
+    last.q = now.q + dtau * now.q_rate + vec(1e-4);
+    flutterlab::Mat3 J;
+    for (int i = 0; i < 3; ++i) J.col(i) = vec(0.5);
+    st::LoadPredictor exact;
+    exact.J = J;  // q_about 0 with a zero load: the monolithic equations
+    const st::SectionState mono = d.bdf2_step(now, previous, Eigen::Vector3d::Zero(), dtau, nullptr, &exact);
+    for (flutterlab::flow::IterateOrigin origin :
+         {flutterlab::flow::IterateOrigin::previous_level, flutterlab::flow::IterateOrigin::extrapolation,
+          flutterlab::flow::IterateOrigin::iterated}) {
+      const Eigen::Vector3d reflected = origin == flutterlab::flow::IterateOrigin::previous_level ? now.q
+                                        : origin == flutterlab::flow::IterateOrigin::extrapolation
+                                            ? Eigen::Vector3d(2.0 * now.q - previous.q)
+                                            : last.q;
+      st::LoadPredictor p;
+      p.J = J;
+      p.q_about = sim::iterate_coordinates(origin, now, previous, last);
+      const st::SectionState first = d.bdf2_step(now, previous, J * reflected, dtau, nullptr, &p);
+      worst = std::max(worst, (first.q - mono.q).norm() / mono.q.norm());
+      if (origin == flutterlab::flow::IterateOrigin::extrapolation) {
+        p.q_about = now.q;
+        const st::SectionState old = d.bdf2_step(now, previous, J * reflected, dtau, nullptr, &p);
+        old_choice_smallest = std::min(old_choice_smallest, (old.q - mono.q).norm() / mono.q.norm());
+      }
+    }
+  }
+  std::printf("first sub-iteration against the monolithic step: worst %.2e (q_about = q_n: at least %.2e)\n",
+              worst, old_choice_smallest);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(old_choice_smallest, 1e-6);  // the model problem tells the two choices apart
 }
 
 // A steady start shared by runs of one case at other speeds (the trials of a flutter search): the
