@@ -1870,8 +1870,9 @@ components:
                 In dual time the physical-time term damps the smooth errors the coarse levels are for, so 2
                 levels take as many cycles per step as 4 where the step resolves the motion, each cheaper
                 (fig4 1.3x, CT5 at 40 steps 1.4x faster than 4 levels from U_n, as close to the tightly
-                converged flow): docs/engine.md, The start and the levels of the dual-time cycles. Unit:
-                levels."
+                converged flow). Below M 0.6 the 2 levels leave the CT5 motion's small Cm amplitude 0.6-1.3 %
+                off the converged one (0: 0.2 %): docs/engine.md, The start and the levels of the dual-time
+                cycles. Unit: levels."
               type: integer
               minimum: 0
               maximum: 5

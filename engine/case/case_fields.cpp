@@ -250,8 +250,9 @@ std::vector<FieldSpec> make_case_fields() {
                      "numerics.multigrid_levels. In dual time the physical-time term damps the smooth errors "
                      "the coarse levels are for, so 2 levels take as many cycles per step as 4 where the "
                      "step resolves the motion, each cheaper (fig4 1.3x, CT5 at 40 steps 1.4x faster than 4 "
-                     "levels from U_n, as close to the tightly converged flow): docs/engine.md, The start "
-                     "and the levels of the dual-time cycles."));
+                     "levels from U_n, as close to the tightly converged flow). Below M 0.6 the 2 levels "
+                     "leave the CT5 motion's small Cm amplitude 0.6-1.3 % off the converged one (0: 0.2 %): "
+                     "docs/engine.md, The start and the levels of the dual-time cycles."));
   f.push_back(
       choice("numerics.subiteration_start", &Case::numerics, &NumericsSpec::subiteration_start,
              subiteration_start_words(),
