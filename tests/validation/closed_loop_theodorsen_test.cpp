@@ -18,6 +18,7 @@
 #include "engine/core/types.hpp"
 #include "engine/runs/run_case.hpp"
 #include "engine/simulation/coupled_run.hpp"
+#include "tests/support/notes.hpp"
 #include "tests/validation/closed_loop_ensemble.hpp"
 
 namespace flutterlab {
@@ -165,12 +166,6 @@ TEST(ClosedLoopTheodorsen, RunIsReproducibleForASeedAndDiffersForAnother) {
   EXPECT_NE(other.history->alpha_deg[200], a.history->alpha_deg[200]);
 }
 
-bool has_note_containing(const RunResult& r, const char* text) {
-  for (const std::string& n : r.notes)
-    if (n.find(text) != std::string::npos) return true;
-  return false;
-}
-
 TEST(ClosedLoopTheodorsen, HingeCorrectionWithAnAngleDriveScalesOnlyTheHingeMomentAndSaysSo) {
   // Fig. 8's delta_n = 0.75 against Fig. 4: the angle drive sets the flap whatever its hinge moment,
   // so the motion is the same to the bit and Ch (and the power) are 0.75 of Fig. 4's; the result says
@@ -189,14 +184,14 @@ TEST(ClosedLoopTheodorsen, HingeCorrectionWithAnAngleDriveScalesOnlyTheHingeMome
     largest_ch = std::max(largest_ch, std::abs(h4.ch[i]));
   }
   EXPECT_GT(largest_ch, 1e-4);
-  EXPECT_TRUE(has_note_containing(r8, "hinge_correction"));
-  EXPECT_FALSE(has_note_containing(r4, "hinge_correction"));
+  EXPECT_TRUE(test_support::has_note(r8.notes, "hinge_correction"));
+  EXPECT_FALSE(test_support::has_note(r4.notes, "hinge_correction"));
 
   c4.actuator.drive = c8.actuator.drive = simulation::ActuatorDrive::spring;
   c4.timeline.tbar_end = c8.timeline.tbar_end = 8.0;  // learning and the first engaged samples
   const RunResult s4 = runs::run_case(simulation::ValidatedCase::validate(c4), {}),
                   s8 = runs::run_case(simulation::ValidatedCase::validate(c8), {});
-  EXPECT_FALSE(has_note_containing(s8, "hinge_correction"));
+  EXPECT_FALSE(test_support::has_note(s8.notes, "hinge_correction"));
   double largest_difference = 0.0;
   for (std::size_t i = 0; i < s4.history->size(); ++i)
     largest_difference =

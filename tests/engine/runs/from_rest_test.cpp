@@ -7,13 +7,13 @@
 // at M 0.8 on the coarse mesh: 1.335, where from 1 deg it is 2.327).
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <string>
 
 #include "engine/case/case_fields.hpp"
 #include "engine/case/presets.hpp"
 #include "engine/runs/flutter.hpp"
 #include "engine/runs/response.hpp"
+#include "tests/support/notes.hpp"
 
 namespace flutterlab::runs {
 namespace {
@@ -27,11 +27,6 @@ simulation::Case at_rest_64a006(simulation::AeroModel model) {
   return c;
 }
 
-bool has_note_with(const std::vector<std::string>& notes, const std::string& text) {
-  return std::any_of(notes.begin(), notes.end(),
-                     [&](const std::string& n) { return n.find(text) != std::string::npos; });
-}
-
 }  // namespace
 
 TEST(FromRest, AResponseFromRestGivesNoDampingEstimateForEveryAerodynamicModel) {
@@ -43,7 +38,7 @@ TEST(FromRest, AResponseFromRestGivesNoDampingEstimateForEveryAerodynamicModel) 
     const ResponseResult r = run_response(c, {});
     EXPECT_FALSE(r.damping.growth_rate_per_tbar.has_value()) << simulation::to_string(model);
     EXPECT_FALSE(r.damping.unstable.has_value()) << simulation::to_string(model);
-    EXPECT_TRUE(has_note_with(r.notes, "starts at rest")) << simulation::to_string(model);
+    EXPECT_TRUE(test_support::has_note(r.notes, "starts at rest")) << simulation::to_string(model);
   }
   // Any one disturbance is a response to fit.
   simulation::Case c = at_rest_64a006(simulation::AeroModel::theodorsen);
@@ -52,7 +47,7 @@ TEST(FromRest, AResponseFromRestGivesNoDampingEstimateForEveryAerodynamicModel) 
   c.initial.xi_rate = 0.01;
   const ResponseResult r = run_response(c, {});
   EXPECT_TRUE(r.damping.growth_rate_per_tbar.has_value());
-  EXPECT_FALSE(has_note_with(r.notes, "starts at rest"));
+  EXPECT_FALSE(test_support::has_note(r.notes, "starts at rest"));
 }
 
 TEST(FromRest, AnEulerFlutterSearchFromRestIsTheSearchFromOneDegreeOfPitch) {
@@ -66,8 +61,8 @@ TEST(FromRest, AnEulerFlutterSearchFromRestIsTheSearchFromOneDegreeOfPitch) {
   ASSERT_TRUE(a.point.found);
   EXPECT_EQ(a.point.ubar, b.point.ubar);
   EXPECT_EQ(a.point.frequency_ratio, b.point.frequency_ratio);
-  EXPECT_TRUE(has_note_with(a.notes, "initial is at rest"));
-  EXPECT_FALSE(has_note_with(b.notes, "initial is at rest"));
+  EXPECT_TRUE(test_support::has_note(a.notes, "initial is at rest"));
+  EXPECT_FALSE(test_support::has_note(b.notes, "initial is at rest"));
   // The trials measured a mode, not round-off: the frequency of the pitch-plunge flutter.
   EXPECT_GT(a.point.frequency_ratio, 0.3);
   EXPECT_LT(a.point.frequency_ratio, 0.6);

@@ -11,6 +11,7 @@
 
 #include "engine/case/presets.hpp"
 #include "engine/runs/response.hpp"
+#include "tests/support/notes.hpp"
 
 namespace flutterlab::runs {
 namespace {
@@ -25,12 +26,6 @@ simulation::Case isogai_at(double ubar) {
   return c;
 }
 
-bool has_note(const ResponseResult& r, const std::string& text) {
-  for (const std::string& n : r.notes)
-    if (n.find(text) != std::string::npos) return true;
-  return false;
-}
-
 TEST(TimeResolutionRun, AnUnresolvedResponseRunsAgainWithAtLeastTheMinimumPerCycle) {
   for (double ubar : {12.0, 22.9}) {
     simulation::Case c = isogai_at(ubar);
@@ -43,8 +38,8 @@ TEST(TimeResolutionRun, AnUnresolvedResponseRunsAgainWithAtLeastTheMinimumPerCyc
     EXPECT_NEAR(r.steps_per_tbar, 2.0 * 3.14159265358979323846 / r.dtau, 1e-9);
     EXPECT_GE(r.steps_per_tbar / f, c.numerics.min_steps_per_cycle) << "Ubar " << ubar << ", f " << f;
     EXPECT_LE(r.steps_per_tbar / f, 1.3 * c.numerics.min_steps_per_cycle) << "Ubar " << ubar << ", f " << f;
-    EXPECT_TRUE(has_note(r, "run again from the start at")) << "Ubar " << ubar;
-    EXPECT_FALSE(has_note(r, "raise numerics.steps_per_tbar")) << "Ubar " << ubar;
+    EXPECT_TRUE(test_support::has_note(r.notes, "run again from the start at")) << "Ubar " << ubar;
+    EXPECT_FALSE(test_support::has_note(r.notes, "raise numerics.steps_per_tbar")) << "Ubar " << ubar;
     EXPECT_NEAR(r.history->tbar.back(), c.timeline.tbar_end, 1e-6) << "the whole record, at the finer step";
     ASSERT_FALSE(seen.empty());
     for (std::size_t i = 1; i < seen.size(); ++i)
@@ -58,7 +53,7 @@ TEST(TimeResolutionRun, AnUnresolvedResponseRunsAgainWithAtLeastTheMinimumPerCyc
     const double f_coarse = coarse.damping.frequency_ratio.value();
     EXPECT_LT(c.numerics.steps_per_tbar / f_coarse, 36.0) << "Ubar " << ubar;
     EXPECT_LT(f_coarse, f) << "Ubar " << ubar;
-    EXPECT_FALSE(has_note(coarse, "run again"));
+    EXPECT_FALSE(test_support::has_note(coarse.notes, "run again"));
   }
 }
 

@@ -163,7 +163,7 @@ TEST(EulerCoupling, ExplicitAndDualTimeSchemesGiveTheSameResponse) {
 // sub-iteration, the flow failing at tbar ~1). With the measured predictor the dual-time response
 // runs and grows smoothly at the bending-torsion frequency, like Theodorsen's above its flutter speed,
 // and at the default inner drop as with a 6-order one. The record runs until the pitch passes the
-// trial's stop angle (about tbar 2.5): the fit of the first 2 tbar alone is ill-conditioned here
+// trial's stop angle (10 deg, at tbar 2.78): the fit of the first 2 tbar alone is ill-conditioned here
 // (two modes; inner iterations that moved the pitch history by 0.04 % of its peak moved that fit's
 // growth rate from 0.93 to 0.31, where the whole record gives 0.97 for both).
 TEST(EulerCoupling, DualTimeSubiterationsConvergeOnTheLightFlapAboveFlutter) {
