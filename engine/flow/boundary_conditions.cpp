@@ -17,31 +17,89 @@ namespace flutterlab::flow {
 
 namespace {
 
-// Far-field state from Riemann invariants normal to the boundary (unit normal nh, out of the domain;
-// boundary normal speed vb); the outside state e (velocity, sound speed, entropy p / rho^gamma).
-Conserved riemann_farfield_state(const Conserved& Ui, double ui, double vi, double pi_, double ci,
-                                 const FarfieldOutside& e, const Vec2& nh, double vb) {
+// The Riemann far-field boundary of one boundary row (its nodes' velocities, pressures and sound
+// speeds u, v, p, c and densities rho_i; normals n (x, y interleaved), sweeps w; the outside state
+// per node, or `free` at every node where `outside` is null), in three loops over the row's nodes
+// so that the two without a power function vectorise:
+//  1. the invariants normal to the boundary (unit normal nh, boundary normal speed vb),
+//       R+- = Vn +- 2 a / (gamma - 1), the outgoing one from the interior and the incoming one from
+//     the outside state: the boundary's Vn and a, and which way the flow crosses;
+//  2. the entropy p / rho^gamma, from inside where the flow leaves (std::pow), else the outside's;
+//  3. the boundary state (tangential velocity from upwind, rho from a and the entropy), and the
+//     flux F(U_b) . n - w U_b and spectral radius |V_b . n - w| + a_b |n|.
+struct RiemannRow {
+  const double *u, *v, *p, *c, *rho;  // interior, per node of the row
+  const double* n;
+  const double* w;
+  const FarfieldOutside* outside;  // per node, or null: `free`
+  FarfieldOutside free;
+  // Scratch per node: unit normal, normal speed and sound speed at the boundary, entropy, and the
+  // invariants' normal velocities inside and outside.
+  double *nhx, *nhy, *vn, *cb, *s, *vni, *vne;
+  char* out;  // the flow leaves the domain
+  Conserved* flux;
+  double* lambda;
+};
+
+// The outside state at node i (Free: `free` at every node).
+template <bool Free>
+inline const FarfieldOutside& outside_at(const RiemannRow& r, int i) {
+  return Free ? r.free : r.outside[i];
+}
+
+// Each loop on a copy of the row's pointers (a local the stores cannot alias), once for a row with
+// the freestream outside and once for one with outside states per node.
+template <bool Free>
+FLUTTERLAB_VECTOR_CLONES void riemann_invariants(const RiemannRow& row, int i0, int i1) {
+  const RiemannRow r = row;
   const double g1 = gamma_gas - 1.0;
-  const double vni = ui * nh.x() + vi * nh.y();
-  const double vne = e.u * nh.x() + e.v * nh.y();
-  const double r_out = vni + 2.0 * ci / g1;
-  const double r_in = vne - 2.0 * e.c / g1;
-  const double vn = 0.5 * (r_out + r_in);
-  const double c = 0.25 * g1 * (r_out - r_in);
-  double ut, vt, s;
-  if (vn - vb > 0.0) {  // outflow: entropy and tangential velocity from inside
-    ut = ui - vni * nh.x();
-    vt = vi - vni * nh.y();
-    s = pi_ / std::pow(Ui[0], gamma_gas);
-  } else {
-    ut = e.u - vne * nh.x();
-    vt = e.v - vne * nh.y();
-    s = e.s;
+#pragma GCC ivdep
+  for (int i = i0; i < i1; ++i) {
+    const double nx = r.n[2 * i], ny = r.n[2 * i + 1];
+    const double len = std::sqrt(nx * nx + ny * ny);
+    const double hx = nx / len, hy = ny / len, vb = r.w[i] / len;
+    const FarfieldOutside& e = outside_at<Free>(r, i);
+    const double vni = r.u[i] * hx + r.v[i] * hy;
+    const double vne = e.u * hx + e.v * hy;
+    const double r_out = vni + 2.0 * r.c[i] / g1;
+    const double r_in = vne - 2.0 * e.c / g1;
+    const double vn = 0.5 * (r_out + r_in);
+    r.nhx[i] = hx, r.nhy[i] = hy, r.vni[i] = vni, r.vne[i] = vne, r.vn[i] = vn;
+    r.cb[i] = 0.25 * g1 * (r_out - r_in);
+    r.out[i] = vn - vb > 0.0;
   }
-  const double x = c * c / (gamma_gas * s);
-  const double rho = gamma_gas == 1.4 ? x * x * std::sqrt(x) : std::pow(x, 1.0 / g1);  // x^2.5 for air
-  const double p = rho * c * c / gamma_gas;
-  return conserved(rho, ut + vn * nh.x(), vt + vn * nh.y(), p);
+}
+
+template <bool Free>
+void boundary_entropy(const RiemannRow& r, int i0, int i1) {
+  for (int i = i0; i < i1; ++i)
+    r.s[i] = r.out[i] ? r.p[i] / std::pow(r.rho[i], gamma_gas) : outside_at<Free>(r, i).s;
+}
+
+template <bool Free, bool Lambda>
+FLUTTERLAB_VECTOR_CLONES void riemann_flux(const RiemannRow& row, int i0, int i1) {
+  const RiemannRow r = row;
+  const double g1 = gamma_gas - 1.0;
+#pragma GCC ivdep
+  for (int i = i0; i < i1; ++i) {
+    const double nx = r.n[2 * i], ny = r.n[2 * i + 1], w = r.w[i];
+    const double hx = r.nhx[i], hy = r.nhy[i], vn = r.vn[i], c = r.cb[i];
+    const FarfieldOutside& e = outside_at<Free>(r, i);
+    // The tangential velocity from upwind: inside where the flow leaves, else outside (the
+    // choice made of the operands, so the loop has no branch).
+    const bool leaves = r.out[i] != 0;
+    const double vni = r.vni[i], vne = r.vne[i], ui = r.u[i], vi = r.v[i], eu = e.u, ev = e.v;
+    const double from_u = leaves ? ui : eu, from_v = leaves ? vi : ev, from_vn = leaves ? vni : vne;
+    const double ut = from_u - from_vn * hx, vt = from_v - from_vn * hy;
+    const double x = c * c / (gamma_gas * r.s[i]);
+    const double rho = gamma_gas == 1.4 ? x * x * std::sqrt(x) : std::pow(x, 1.0 / g1);  // x^2.5 for air
+    const Conserved Ub = conserved(rho, ut + vn * hx, vt + vn * hy, rho * c * c / gamma_gas);
+    const double ub = Ub[1] / Ub[0], vb = Ub[2] / Ub[0], pb = pressure(Ub);
+    const Conserved f = flux_normal(Ub, ub, vb, pb, Vec2(nx, ny));
+    for (int q = 0; q < 4; ++q) r.flux[i][q] = f[q] - w * Ub[q];
+    if constexpr (Lambda)
+      r.lambda[i] = std::abs(ub * nx + vb * ny - w) + sound_speed(Ub[0], pb) * std::sqrt(nx * nx + ny * ny);
+  }
 }
 
 }  // namespace
@@ -55,29 +113,49 @@ void EulerResidual::set_farfield_states(std::vector<Conserved> states) {
   }
 }
 
-FLUTTERLAB_VECTOR_CLONES void EulerResidual::farfield_terms(const std::vector<Conserved>& U,
-                                                            const mesh::FaceGeometry& g,
-                                                            bool with_spectral_radius, int i0, int i1) const {
+void EulerResidual::farfield_terms(const mesh::FaceGeometry& g, bool with_spectral_radius, int i0,
+                                   int i1) const {
   const mesh::OMesh& m = *mesh_;
-  const int nj = m.nj();
+  const int ni = m.ni(), nj = m.nj();
   const FarfieldOutside free{freestream_.u(), freestream_.v(), 1.0, freestream_.p()};  // rho_inf = a_inf = 1
-  auto farfield_flux = [&](Index node, const Vec2& n, double w, const FarfieldOutside& e, Conserved& flux,
-                           double& lambda) {
-    const double len = n.norm();
-    const Vec2 nh = n / len;
-    const Conserved Ub =
-        riemann_farfield_state(U[node], u_[node], v_[node], p_[node], c_[node], e, nh, w / len);
-    const double ub = Ub[1] / Ub[0], vb = Ub[2] / Ub[0], pb = pressure(Ub);
-    const Conserved f = flux_normal(Ub, ub, vb, pb, n);
-    for (int q = 0; q < 4; ++q) flux[q] = f[q] - w * Ub[q];
-    if (with_spectral_radius) lambda = std::abs(ub * n.x() + vb * n.y() - w) + sound_speed(Ub[0], pb) * len;
+  auto row = [&](int j, const std::vector<Vec2>& normal, const std::vector<double>& sweep,
+                 const FarfieldOutside* outside, std::vector<Conserved>& flux, std::vector<double>& lambda) {
+    const std::size_t base = static_cast<std::size_t>(j) * ni;
+    double* s = riemann_scratch_.data();
+    const std::size_t n = static_cast<std::size_t>(ni);
+    const RiemannRow r{u_.data() + base,
+                       v_.data() + base,
+                       p_.data() + base,
+                       c_.data() + base,
+                       U_.q[0].data() + base,
+                       normal.front().data(),
+                       sweep.data(),
+                       outside,
+                       free,
+                       s,
+                       s + n,
+                       s + 2 * n,
+                       s + 3 * n,
+                       s + 4 * n,
+                       s + 5 * n,
+                       s + 6 * n,
+                       riemann_out_.data(),
+                       flux.data(),
+                       lambda.data()};
+    if (outside) {
+      riemann_invariants<false>(r, i0, i1);
+      boundary_entropy<false>(r, i0, i1);
+      with_spectral_radius ? riemann_flux<false, true>(r, i0, i1) : riemann_flux<false, false>(r, i0, i1);
+    } else {
+      riemann_invariants<true>(r, i0, i1);
+      boundary_entropy<true>(r, i0, i1);
+      with_spectral_radius ? riemann_flux<true, true>(r, i0, i1) : riemann_flux<true, false>(r, i0, i1);
+    }
   };
-  for (int i = i0; i < i1; ++i) {
-    if (options_.inner != InnerBoundary::wall)
-      farfield_flux(m.node(i, 0), g.wall_normal[i], g.wall_sweep[i], free, wall_flux_[i], wall_lambda_[i]);
-    farfield_flux(m.node(i, nj - 1), g.far_normal[i], g.far_sweep[i], outside_.empty() ? free : outside_[i],
-                  far_flux_[i], far_lambda_[i]);
-  }
+  if (options_.inner != InnerBoundary::wall)
+    row(0, g.wall_normal, g.wall_sweep, nullptr, wall_flux_, wall_lambda_);
+  row(nj - 1, g.far_normal, g.far_sweep, outside_.empty() ? nullptr : outside_.data(), far_flux_,
+      far_lambda_);
 }
 
 // 4. The boundary terms of the wall and far-field rows, added after the faces' balances.

@@ -15,6 +15,14 @@ inline Conserved flux_normal(const Conserved& U, double u, double v, double p, c
   return {U[0] * vn, U[1] * vn + p * n.x(), U[2] * vn + p * n.y(), (U[3] + p) * vn};
 }
 
+/// The physical flux F(U) = (fx, fy) of a node from its momenta (ru, rv), energy E, velocity (u, v)
+/// and pressure p.
+inline void physical_flux(double ru, double rv, double E, double u, double v, double p, double fx[4],
+                          double fy[4]) {
+  fx[0] = ru, fx[1] = ru * u + p, fx[2] = ru * v, fx[3] = (E + p) * u;
+  fy[0] = rv, fy[1] = rv * u, fy[2] = rv * v + p, fy[3] = (E + p) * v;
+}
+
 /// One component of the central face flux from the two nodes' physical fluxes fx, fy and states U.
 inline double central_face_flux(double fx_a, double fx_b, double fy_a, double fy_b, double U_a, double U_b,
                                 double nx, double ny, double w) {

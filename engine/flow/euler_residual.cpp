@@ -26,13 +26,15 @@ EulerResidual::EulerResidual(const mesh::OMesh& mesh, const mesh::EdgeTopology& 
   if (!grid_order)
     throw std::invalid_argument("EulerResidual: the edge topology is not make_edge_topology's");
   const std::size_t n = static_cast<std::size_t>(mesh.n_nodes());
-  for (Components* c : {&U_, &fx_, &fy_, &lap_i_, &lap_j_}) c->resize(n);
+  for (Components* c : {&U_, &lap_i_, &lap_j_}) c->resize(n);
   for (std::vector<double>* a : {&p_, &u_, &v_, &c_, &nu_i_, &nu_j_}) a->assign(n, 0.0);
   no_faces_.resize(static_cast<std::size_t>(ni));
   far_flux_.resize(static_cast<std::size_t>(ni));
   wall_flux_.resize(static_cast<std::size_t>(ni));
   far_lambda_.assign(static_cast<std::size_t>(ni), 0.0);
   wall_lambda_.assign(static_cast<std::size_t>(ni), 0.0);
+  riemann_scratch_.assign(7 * static_cast<std::size_t>(ni), 0.0);
+  riemann_out_.assign(static_cast<std::size_t>(ni), 0);
   set_parallel(nullptr);
 }
 
@@ -50,7 +52,7 @@ namespace {
 // The node arrays a face reads, and the row it writes; the face loops run over contiguous nodes
 // with these as plain pointers (no aliasing between them: the row buffers are not node arrays).
 struct FaceKernel {
-  const double *U[4], *fx[4], *fy[4], *lap[4], *u, *v, *c, *nu;
+  const double *U[4], *lap[4], *u, *v, *p, *c, *nu;
   const double* normal;  // edge normals, x and y interleaved (std::vector<Vec2>)
   const double* sweep;
   double *flux[4], *diss[4], *lambda;
@@ -61,8 +63,11 @@ struct FaceKernel {
   template <bool Lambda, bool Dissipation>
   inline void face(Index a, Index b, Index e, Index k) const {
     const double nx = normal[2 * e], ny = normal[2 * e + 1], w = sweep[e];
+    double fxa[4], fya[4], fxb[4], fyb[4];
+    physical_flux(U[1][a], U[2][a], U[3][a], u[a], v[a], p[a], fxa, fya);
+    physical_flux(U[1][b], U[2][b], U[3][b], u[b], v[b], p[b], fxb, fyb);
     for (int q = 0; q < 4; ++q)
-      flux[q][k] = central_face_flux(fx[q][a], fx[q][b], fy[q][a], fy[q][b], U[q][a], U[q][b], nx, ny, w);
+      flux[q][k] = central_face_flux(fxa[q], fxb[q], fya[q], fyb[q], U[q][a], U[q][b], nx, ny, w);
     if constexpr (Lambda) {
       const double lam = face_spectral_radius(u[a], u[b], v[a], v[b], c[a], c[b], nx, ny, w);
       lambda[k] = lam;
@@ -99,10 +104,8 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate_rows(const mesh::FaceGeome
   FaceKernel k{};
   for (int q = 0; q < 4; ++q) {
     k.U[q] = U_.q[q].data();
-    k.fx[q] = fx_.q[q].data();
-    k.fy[q] = fy_.q[q].data();
   }
-  k.u = u_.data(), k.v = v_.data(), k.c = c_.data();
+  k.u = u_.data(), k.v = v_.data(), k.p = p_.data(), k.c = c_.data();
   k.normal = g.edge_normal.front().data();
   k.sweep = g.edge_sweep.data();
   k.k2 = options_.k2, k.k4 = options_.k4, k.k2c = options_.k2_constant;
@@ -165,8 +168,6 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::node_arrays(const std::vector<Conse
   const std::size_t n0 = static_cast<std::size_t>(j0) * ni, n1 = static_cast<std::size_t>(j1) * ni;
   double *U0 = U_.q[0].data(), *U1 = U_.q[1].data(), *U2 = U_.q[2].data(), *U3 = U_.q[3].data();
   double *u = u_.data(), *v = v_.data(), *p = p_.data(), *c = c_.data();
-  double *fx0 = fx_.q[0].data(), *fx1 = fx_.q[1].data(), *fx2 = fx_.q[2].data(), *fx3 = fx_.q[3].data();
-  double *fy0 = fy_.q[0].data(), *fy1 = fy_.q[1].data(), *fy2 = fy_.q[2].data(), *fy3 = fy_.q[3].data();
 #pragma GCC ivdep
   for (std::size_t n = n0; n < n1; ++n) {
     const double r = U[n][0], ru = U[n][1], rv = U[n][2], E = U[n][3];
@@ -174,8 +175,6 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::node_arrays(const std::vector<Conse
     const double un = ru / r, vn = rv / r;
     const double pn = (gamma_gas - 1.0) * (E - 0.5 * r * (un * un + vn * vn));
     u[n] = un, v[n] = vn, p[n] = pn;
-    fx0[n] = ru, fx1[n] = ru * un + pn, fx2[n] = ru * vn, fx3[n] = (E + pn) * un;
-    fy0[n] = rv, fy1[n] = rv * un, fy2[n] = rv * vn + pn, fy3[n] = (E + pn) * vn;
   }
   // Sound speeds: every node's for the spectral radii, else only the boundary rows' (the
   // Riemann far field). A square root per node is a fifth of the flux-only evaluation.
@@ -241,7 +240,7 @@ void EulerResidual::evaluate(const std::vector<Conserved>& U, const mesh::FaceGe
   });
   for_rows(parallel_, nj, ni, [&](int, int j0, int j1) {
     if (with_dissipation) j_differences(j0, j1);
-    farfield_terms(U, g, with_spectral_radius, static_cast<int>(static_cast<long>(ni) * j0 / nj),
+    farfield_terms(g, with_spectral_radius, static_cast<int>(static_cast<long>(ni) * j0 / nj),
                    static_cast<int>(static_cast<long>(ni) * j1 / nj));
   });
 

@@ -116,8 +116,7 @@ class EulerResidual {
   void node_arrays(const std::vector<Conserved>& U, bool with_spectral_radius, bool with_dissipation, int j0,
                    int j1) const;
   void j_differences(int j0, int j1) const;
-  void farfield_terms(const std::vector<Conserved>& U, const mesh::FaceGeometry& g, bool with_spectral_radius,
-                      int i0, int i1) const;
+  void farfield_terms(const mesh::FaceGeometry& g, bool with_spectral_radius, int i0, int i1) const;
   void boundaries(const mesh::FaceGeometry& g, bool with_spectral_radius, int j0, int j1,
                   Residual& out) const;
 
@@ -130,7 +129,7 @@ class EulerResidual {
   ParallelRows* parallel_ = nullptr;
   // Scratch (per evaluation): node arrays, and per chunk of rows the faces of its current row (a
   // zero row stands for the missing j-faces)
-  mutable Components U_, fx_, fy_, lap_i_, lap_j_;
+  mutable Components U_, lap_i_, lap_j_;
   mutable std::vector<double> p_, u_, v_, c_, nu_i_, nu_j_;
   mutable std::vector<ChunkFaces> chunk_faces_;
   // The Riemann far-field boundary's flux and spectral radius per node around, of the far-field
@@ -138,6 +137,10 @@ class EulerResidual {
   // the chunk with the row only adds them.
   mutable std::vector<Conserved> far_flux_, wall_flux_;
   mutable std::vector<double> far_lambda_, wall_lambda_;
+  // The Riemann boundary's per-node scratch of one row (boundary_conditions.cpp): 7 arrays of ni
+  // values, and whether the flow leaves there.
+  mutable std::vector<double> riemann_scratch_;
+  mutable std::vector<char> riemann_out_;
   RowFaces no_faces_;
 };
 }  // namespace flutterlab::flow

@@ -1,5 +1,7 @@
 #include "engine/mesh/dual_metrics.hpp"
 
+#include "engine/core/vector_clones.hpp"
+
 namespace flutterlab::mesh {
 
 EdgeTopology make_edge_topology(const OMesh& m) {
@@ -23,20 +25,6 @@ namespace {
 // Rotation by -90 degrees: the normal to the right of a path segment d.
 inline Vec2 right_normal(const Vec2& d) { return {d.y(), -d.x()}; }
 
-// Cell centroids (mean of the four nodes) of cell (i, j) = nodes (i..i+1, j..j+1), at c[j * ni + i],
-// for the cells of rows [j0, j1) (c sized by the caller to ni (nj - 1)).
-void cell_centroids(const OMesh& m, const std::vector<Vec2>& x, std::vector<Vec2>& c, int j0, int j1) {
-  const int ni = m.ni();
-  for (int j = j0; j < j1; ++j) {
-    const Vec2* row = x.data() + static_cast<std::size_t>(j) * ni;
-    const Vec2* up = row + ni;
-    for (int i = 0; i < ni; ++i) {
-      const int k = i + 1 < ni ? i + 1 : 0;
-      c[j * ni + i] = 0.25 * (row[i] + row[k] + up[k] + up[i]);
-    }
-  }
-}
-
 // One segment P -> Q of a dual face, moving linearly from (p0, q0) to (p1, q1) during dt, oriented
 // so that right_normal(Q - P) points from a to b (edges) or out of the fluid (boundaries).
 struct Segment {
@@ -52,6 +40,147 @@ inline Segment segment(const Vec2& p0, const Vec2& q0, const Vec2& p1, const Vec
 }
 inline Vec2 mid(const std::vector<Vec2>& x, Index a, Index b) { return Vec2(0.5 * (x[a] + x[b])); }
 
+// The node positions and cell centroids at x0 and x1 with x and y in arrays of their own, so that
+// the loops over a row's faces vectorise: the arithmetic of `segment` and `mid` per coordinate.
+struct Coordinates {
+  const double *x0x, *x0y, *x1x, *x1y;  // nodes
+  const double *c0x, *c0y, *c1x, *c1y;  // cells: (i, j) at j ni + i
+  double inv_dt;
+};
+
+// Positions [n0, n1) of x into xx, xy.
+FLUTTERLAB_VECTOR_CLONES void split_coordinates(const std::vector<Vec2>& x, double* xx, double* xy,
+                                                std::size_t n0, std::size_t n1) {
+  const double* v = x.front().data();
+#pragma GCC ivdep
+  for (std::size_t n = n0; n < n1; ++n) xx[n] = v[2 * n], xy[n] = v[2 * n + 1];
+}
+
+// Cell centroids (mean of the four nodes, summed in the order i, i + 1 of the row, then i + 1, i of
+// the row above) of the cells of rows [j0, j1) of one coordinate.
+FLUTTERLAB_VECTOR_CLONES void cell_centroids(int ni, const double* x, double* c, int j0, int j1) {
+  for (int j = j0; j < j1; ++j) {
+    const double* row = x + static_cast<std::size_t>(j) * ni;
+    const double* up = row + ni;
+    double* out = c + static_cast<std::size_t>(j) * ni;
+#pragma GCC ivdep
+    for (int i = 0; i + 1 < ni; ++i) out[i] = 0.25 * (((row[i] + row[i + 1]) + up[i + 1]) + up[i]);
+    out[ni - 1] = 0.25 * (((row[ni - 1] + row[0]) + up[0]) + up[ni - 1]);
+  }
+}
+
+// `segment` coordinate by coordinate: the normal (nx, ny), the sweep rate s and the area share f.
+template <bool AtEnd>
+inline void segment_xy(double p0x, double p0y, double q0x, double q0y, double p1x, double p1y, double q1x,
+                       double q1y, double inv_dt, double& nx, double& ny, double& s, double& f) {
+  const double mx = 0.5 * ((q0y + q1y) - (p0y + p1y)), my = -(0.5 * ((q0x + q1x) - (p0x + p1x)));
+  const double ex = q1y - p1y, ey = -(q1x - p1x);
+  s = ((0.5 * ((p1x - p0x) + (q1x - q0x))) * mx + (0.5 * ((p1y - p0y) + (q1y - q0y))) * my) * inv_dt;
+  f = (0.25 * (p1x + q1x)) * ex + (0.25 * (p1y + q1y)) * ey;
+  nx = AtEnd ? ex : mx;
+  ny = AtEnd ? ey : my;
+}
+
+// The face of the edge from node a to node b: the segments from the centroid of cell ca to the
+// edge's midpoint (First) and from there to that of cell cb (Second), the normal and sweep their
+// sums from zero, their area shares (0 for a missing one).
+template <bool AtEnd, bool First, bool Second>
+inline void edge_face(const Coordinates& p, Index a, Index b, std::size_t ca, std::size_t cb, double* normal,
+                      double& sweep, double* share) {
+  const double m0x = 0.5 * (p.x0x[a] + p.x0x[b]), m0y = 0.5 * (p.x0y[a] + p.x0y[b]);
+  const double m1x = 0.5 * (p.x1x[a] + p.x1x[b]), m1y = 0.5 * (p.x1y[a] + p.x1y[b]);
+  double nx = 0.0, ny = 0.0, w = 0.0, sx, sy, ss, sf;
+  share[0] = share[1] = 0.0;
+  if constexpr (First) {
+    segment_xy<AtEnd>(p.c0x[ca], p.c0y[ca], m0x, m0y, p.c1x[ca], p.c1y[ca], m1x, m1y, p.inv_dt, sx, sy, ss,
+                      sf);
+    nx += sx, ny += sy, w += ss, share[0] = sf;
+  }
+  if constexpr (Second) {
+    segment_xy<AtEnd>(m0x, m0y, p.c0x[cb], p.c0y[cb], m1x, m1y, p.c1x[cb], p.c1y[cb], p.inv_dt, sx, sy, ss,
+                      sf);
+    nx += sx, ny += sy, w += ss, share[1] = sf;
+  }
+  normal[0] = nx, normal[1] = ny;
+  sweep = w;
+}
+
+// Row j's i-edges ((i, j) -> (i + 1, j), from the centroid of cell (i, j - 1) to that of (i, j);
+// First: not the wall row, Second: not the far-field row) and, unless it is the far-field row,
+// its j-edges ((i, j) -> (i, j + 1), from cell (i, j) to cell (i - 1, j)).
+template <bool AtEnd, bool First, bool Second>
+FLUTTERLAB_VECTOR_CLONES void row_faces(const Coordinates& p, int ni, int j, std::size_t n_i_edges,
+                                        double* normal, double* sweep, double* share) {
+  const std::size_t row = static_cast<std::size_t>(j) * ni;
+  const std::size_t below = First ? row - static_cast<std::size_t>(ni) : row;  // cells of row j - 1
+#pragma GCC ivdep
+  for (int i = 0; i + 1 < ni; ++i) {
+    const std::size_t e = row + i;
+    edge_face<AtEnd, First, Second>(p, static_cast<Index>(e), static_cast<Index>(e + 1), below + i, row + i,
+                                    normal + 2 * e, sweep[e], share + 2 * e);
+  }
+  const std::size_t last = row + ni - 1;
+  edge_face<AtEnd, First, Second>(p, static_cast<Index>(last), static_cast<Index>(row), below + ni - 1, last,
+                                  normal + 2 * last, sweep[last], share + 2 * last);
+  if constexpr (Second) {
+    const std::size_t e0 = n_i_edges + row;
+    edge_face<AtEnd, true, true>(p, static_cast<Index>(row), static_cast<Index>(row + ni), row, last,
+                                 normal + 2 * e0, sweep[e0], share + 2 * e0);
+#pragma GCC ivdep
+    for (int i = 1; i < ni; ++i) {
+      const std::size_t n = row + i, e = e0 + i;
+      edge_face<AtEnd, true, true>(p, static_cast<Index>(n), static_cast<Index>(n + ni), n, n - 1,
+                                   normal + 2 * e, sweep[e], share + 2 * e);
+    }
+  }
+}
+
+template <bool AtEnd>
+void row_faces_of(const Coordinates& p, int ni, int nj, int j, std::size_t n_i_edges, double* normal,
+                  double* sweep, double* share) {
+  const bool first = j > 0, second = j < nj - 1;
+  if (first && second)
+    row_faces<AtEnd, true, true>(p, ni, j, n_i_edges, normal, sweep, share);
+  else if (first)
+    row_faces<AtEnd, true, false>(p, ni, j, n_i_edges, normal, sweep, share);
+  else if (second)
+    row_faces<AtEnd, false, true>(p, ni, j, n_i_edges, normal, sweep, share);
+}
+
+// The dual area of a node from the area shares of its faces, in the fixed order: its i-edges (e,
+// the one from the node, and `before`, the one into it: first, but last where BeforeLast, at i = 0),
+// its j-edges (into it from the row below, then out of it; Inner: not the wall row, Outer: not the
+// far-field row), then its wall or far-field half edges (face `boundary`).
+template <bool Inner, bool Outer, bool BeforeLast>
+inline double node_area(const double* share, std::size_t e, std::size_t before, std::size_t j_below,
+                        std::size_t j_out, std::size_t boundary) {
+  double area = 0.0;
+  auto add = [&](std::size_t k, double sign, bool first, bool second) {
+    if (first) area += sign * share[2 * k];
+    if (second) area += sign * share[2 * k + 1];
+  };
+  if (!BeforeLast) add(before, -1.0, Inner, Outer);
+  add(e, 1.0, Inner, Outer);
+  if (BeforeLast) add(before, -1.0, Inner, Outer);
+  if (Inner) add(j_below, -1.0, true, true);
+  if (Outer) add(j_out, 1.0, true, true);
+  if (!Inner || !Outer) add(boundary, 1.0, true, true);
+  return area;
+}
+
+// The dual areas of row j's nodes; `boundary` the first of the row's wall or far-field faces.
+template <bool Inner, bool Outer>
+FLUTTERLAB_VECTOR_CLONES void row_areas(const double* share, int ni, int j, std::size_t n_i_edges,
+                                        std::size_t boundary, double* areas) {
+  const std::size_t row = static_cast<std::size_t>(j) * ni, up = n_i_edges + row,
+                    down = up - static_cast<std::size_t>(ni);
+  areas[row] = node_area<Inner, Outer, true>(share, row, row + ni - 1, down, up, boundary);
+#pragma GCC ivdep
+  for (int i = 1; i < ni; ++i)
+    areas[row + i] =
+        node_area<Inner, Outer, false>(share, row + i, row + i - 1, down + i, up + i, boundary + i);
+}
+
 }  // namespace
 
 // Every face of the dual mesh is two segments: an i-edge's (node (i, j) to (i + 1, j)) from the
@@ -62,8 +191,9 @@ inline Vec2 mid(const std::vector<Vec2>& x, Index a, Index b) { return Vec2(0.5 
 // faces, in a fixed order: its i-edges (the one from node i - 1 first, but at i = 0 last), its
 // j-edges (from the row below first), then its wall or far-field half edges. Sums begin at zero.
 // Three loops over rows, each element computed once by the arithmetic above, so any split over
-// `parallel` gives the same bits: the centroids, the faces of each row (its i-edges and the j-edges
-// outwards from it; the wall and the far field with the first and the last row), the areas.
+// `parallel` gives the same bits: the coordinates and centroids, the faces of each row (its
+// i-edges and the j-edges outwards from it; the wall and the far field with the first and the last
+// row), the areas.
 void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vector<Vec2>& x0,
                           const std::vector<Vec2>& x1, double dt, NormalsAt normals_at, MovingFaces& out,
                           ParallelRows* parallel) {
@@ -72,16 +202,35 @@ void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vect
   const double inv_dt = 1.0 / dt;
   const bool at_end = normals_at == NormalsAt::end, same = &x0 == &x1;
   FaceScratch& sc = out.scratch;
-  const std::size_t n_cells = static_cast<std::size_t>(ni) * (nj - 1);
-  sc.centroids1.resize(n_cells);
-  if (!same) sc.centroids0.resize(n_cells);
-  for_rows(parallel, nj - 1, ni, [&](int, int j0, int j1) {
-    cell_centroids(m, x1, sc.centroids1, j0, j1);
-    if (!same) cell_centroids(m, x0, sc.centroids0, j0, j1);
+  const std::size_t n_nodes = x1.size(), n_cells = static_cast<std::size_t>(ni) * (nj - 1);
+  for (auto* v : {&sc.x1x, &sc.x1y}) v->resize(n_nodes);
+  for (auto* v : {&sc.c1x, &sc.c1y}) v->resize(n_cells);
+  if (!same) {
+    for (auto* v : {&sc.x0x, &sc.x0y}) v->resize(n_nodes);
+    for (auto* v : {&sc.c0x, &sc.c0y}) v->resize(n_cells);
+  }
+  const Coordinates p{same ? sc.x1x.data() : sc.x0x.data(),
+                      same ? sc.x1y.data() : sc.x0y.data(),
+                      sc.x1x.data(),
+                      sc.x1y.data(),
+                      same ? sc.c1x.data() : sc.c0x.data(),
+                      same ? sc.c1y.data() : sc.c0y.data(),
+                      sc.c1x.data(),
+                      sc.c1y.data(),
+                      inv_dt};
+  const std::size_t row_nodes = static_cast<std::size_t>(ni);
+  for_rows(parallel, nj, ni, [&](int, int j0, int j1) {
+    split_coordinates(x1, sc.x1x.data(), sc.x1y.data(), j0 * row_nodes, j1 * row_nodes);
+    if (!same) split_coordinates(x0, sc.x0x.data(), sc.x0y.data(), j0 * row_nodes, j1 * row_nodes);
   });
-  const std::vector<Vec2>& c1 = sc.centroids1;
-  const std::vector<Vec2>& cc0 = same ? c1 : sc.centroids0;
-  auto cell = [&](int i, int j) { return static_cast<std::size_t>(j) * ni + (i < 0 ? i + ni : i); };
+  for_rows(parallel, nj - 1, ni, [&](int, int j0, int j1) {
+    cell_centroids(ni, sc.x1x.data(), sc.c1x.data(), j0, j1);
+    cell_centroids(ni, sc.x1y.data(), sc.c1y.data(), j0, j1);
+    if (!same) {
+      cell_centroids(ni, sc.x0x.data(), sc.c0x.data(), j0, j1);
+      cell_centroids(ni, sc.x0y.data(), sc.c0y.data(), j0, j1);
+    }
+  });
   FaceGeometry& g = out.faces;
   g.edge_normal.resize(static_cast<std::size_t>(t.n_edges()));
   g.edge_sweep.resize(static_cast<std::size_t>(t.n_edges()));
@@ -101,28 +250,6 @@ void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vect
     normal = n;
     sweep = w;
   };
-  auto i_edges = [&](int j) {
-    for (int i = 0; i < ni; ++i) {
-      const std::size_t e = static_cast<std::size_t>(j) * ni + i;
-      const Index a = m.node(i, j), b = m.node(i + 1, j);
-      const Vec2 m0 = mid(x0, a, b), m1 = mid(x1, a, b);
-      Segment s1{}, s2{};
-      if (j > 0) s1 = segment(cc0[cell(i, j - 1)], m0, c1[cell(i, j - 1)], m1, inv_dt, at_end);
-      if (j < nj - 1) s2 = segment(m0, cc0[cell(i, j)], m1, c1[cell(i, j)], inv_dt, at_end);
-      face(j > 0 ? &s1 : nullptr, j < nj - 1 ? &s2 : nullptr, g.edge_normal[e], g.edge_sweep[e],
-           share + 2 * e);
-    }
-  };
-  auto j_edges = [&](int j) {
-    for (int i = 0; i < ni; ++i) {
-      const std::size_t e = n_i_edges + static_cast<std::size_t>(j) * ni + i;
-      const Index a = m.node(i, j), b = m.node(i, j + 1);
-      const Vec2 m0 = mid(x0, a, b), m1 = mid(x1, a, b);
-      const Segment s1 = segment(cc0[cell(i, j)], m0, c1[cell(i, j)], m1, inv_dt, at_end);
-      const Segment s2 = segment(m0, cc0[cell(i - 1, j)], m1, c1[cell(i - 1, j)], inv_dt, at_end);
-      face(&s1, &s2, g.edge_normal[e], g.edge_sweep[e], share + 2 * e);
-    }
-  };
   auto boundary = [&](int j, bool wall) {  // the wall along increasing i, the far field along decreasing i
     for (int i = 0; i < ni; ++i) {
       const Index n = m.node(i, j), before = m.node(wall ? i - 1 : i + 1, j),
@@ -133,10 +260,14 @@ void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vect
            (wall ? wall_share : far_share) + 2 * i);
     }
   };
+  double* normal = g.edge_normal.front().data();
+  double* sweep = g.edge_sweep.data();
   for_rows(parallel, nj, ni, [&](int, int j0, int j1) {
     for (int j = j0; j < j1; ++j) {
-      i_edges(j);
-      if (j + 1 < nj) j_edges(j);
+      if (at_end)
+        row_faces_of<true>(p, ni, nj, j, n_i_edges, normal, sweep, share);
+      else
+        row_faces_of<false>(p, ni, nj, j, n_i_edges, normal, sweep, share);
     }
     if (j0 == 0) boundary(0, true);
     if (j1 == nj) boundary(nj - 1, false);
@@ -144,27 +275,16 @@ void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vect
   // The dual areas: + the shares of the faces a node is the a of, - those it is the b of (the
   // subtraction of a share is the addition of its negation, bit for bit).
   out.areas.resize(x1.size());
+  const std::size_t n_edges = static_cast<std::size_t>(t.n_edges());
   for_rows(parallel, nj, ni, [&](int, int j0, int j1) {
-    for (int j = j0; j < j1; ++j)
-      for (int i = 0; i < ni; ++i) {
-        const bool inner = j > 0, outer = j < nj - 1;
-        double area = 0.0;
-        // Face k's segments that exist (an i-edge of the wall or far-field row has one).
-        auto add = [&](std::size_t k, double sign, bool first, bool second) {
-          if (first) area += sign * share[2 * k];
-          if (second) area += sign * share[2 * k + 1];
-        };
-        const std::size_t e = static_cast<std::size_t>(j) * ni + i,
-                          before = static_cast<std::size_t>(j) * ni + (i > 0 ? i - 1 : ni - 1);
-        if (i > 0) add(before, -1.0, inner, outer);
-        add(e, 1.0, inner, outer);
-        if (i == 0) add(before, -1.0, inner, outer);
-        if (inner) add(n_i_edges + e - static_cast<std::size_t>(ni), -1.0, true, true);
-        if (outer) add(n_i_edges + e, 1.0, true, true);
-        if (j == 0) add(static_cast<std::size_t>(t.n_edges()) + i, 1.0, true, true);
-        if (j == nj - 1) add(static_cast<std::size_t>(t.n_edges() + ni) + i, 1.0, true, true);
-        out.areas[m.node(i, j)] = area;
-      }
+    for (int j = j0; j < j1; ++j) {
+      if (j > 0 && j < nj - 1)
+        row_areas<true, true>(share, ni, j, n_i_edges, n_edges, out.areas.data());
+      else if (j > 0)
+        row_areas<true, false>(share, ni, j, n_i_edges, n_edges + ni, out.areas.data());
+      else
+        row_areas<false, true>(share, ni, j, n_i_edges, n_edges, out.areas.data());
+    }
   });
 }
 

@@ -49,10 +49,11 @@ FaceGeometry compute_face_motion(const OMesh& mesh, const EdgeTopology& topo, co
 /// the normals at (x0 + x1) / 2 (NormalsAt::midpoint: the explicit stages') or at x1 (NormalsAt::end:
 /// the dual-time level's), and the dual areas at x1. One pass over the faces.
 enum class NormalsAt { midpoint, end };
-/// What a walk over the faces computes on the way (kept between calls: no allocation): the cell
-/// centroids, and each face's two segments' shares of the dual areas.
+/// What a walk over the faces computes on the way (kept between calls: no allocation): the node
+/// positions and the cell centroids at x0 and x1, x and y in arrays of their own, and each face's
+/// two segments' shares of the dual areas.
 struct FaceScratch {
-  std::vector<Vec2> centroids0, centroids1;
+  std::vector<double> x0x, x0y, x1x, x1y, c0x, c0y, c1x, c1y;
   std::vector<double> area_share;
 };
 struct MovingFaces {
