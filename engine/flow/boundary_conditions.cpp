@@ -158,31 +158,47 @@ void EulerResidual::farfield_terms(const mesh::FaceGeometry& g, bool with_spectr
       far_lambda_);
 }
 
-// 4. The boundary terms of the wall and far-field rows, added after the faces' balances.
+// 4. The boundary terms of the wall and far-field rows, added after the faces' balances (plain
+//    pointers: the loops vectorise).
 FLUTTERLAB_VECTOR_CLONES void EulerResidual::boundaries(const mesh::FaceGeometry& g,
                                                         bool with_spectral_radius, int j0, int j1,
                                                         Residual& out) const {
   const mesh::OMesh& m = *mesh_;
   const int ni = m.ni(), nj = m.nj();
-  auto add = [&](Index node, const Conserved& flux, double lambda) {
-    for (int q = 0; q < 4; ++q) out.flux[node][q] += flux[q];
-    if (with_spectral_radius) out.spectral_radius[node] += lambda;
+  Conserved* flux = out.flux.data();
+  double* radius = with_spectral_radius ? out.spectral_radius.data() : nullptr;
+  // The Riemann boundary's terms of a row's nodes [base, base + ni).
+  auto add = [&](std::size_t base, const std::vector<Conserved>& row_flux,
+                 const std::vector<double>& lambda) {
+    Conserved* f = flux + base;
+    const Conserved* b = row_flux.data();
+#pragma GCC ivdep
+    for (int i = 0; i < ni; ++i)
+      for (int q = 0; q < 4; ++q) f[i][q] += b[i][q];
+    if (radius)
+#pragma GCC ivdep
+      for (int i = 0; i < ni; ++i) radius[base + i] += lambda[i];
   };
-  if (j0 == 0)
-    for (int i = 0; i < ni; ++i) {
-      const Index n = m.node(i, 0);
-      const Vec2& nw = g.wall_normal[i];
-      if (options_.inner == InnerBoundary::wall) {
-        out.flux[n][1] += p_[n] * nw.x();
-        out.flux[n][2] += p_[n] * nw.y();
-        out.flux[n][3] += p_[n] * g.wall_sweep[i];
-        if (with_spectral_radius) out.spectral_radius[n] += c_[n] * nw.norm();
-      } else {
-        add(n, wall_flux_[i], wall_lambda_[i]);
+  if (j0 == 0) {  // the wall row: nodes 0 .. ni - 1
+    if (options_.inner == InnerBoundary::wall) {
+      const double* nw = g.wall_normal.front().data();  // x and y interleaved
+      const double* sweep = g.wall_sweep.data();
+      const double *p = p_.data(), *c = c_.data();
+#pragma GCC ivdep
+      for (int i = 0; i < ni; ++i) {
+        flux[i][1] += p[i] * nw[2 * i];
+        flux[i][2] += p[i] * nw[2 * i + 1];
+        flux[i][3] += p[i] * sweep[i];
       }
+      if (radius)
+#pragma GCC ivdep
+        for (int i = 0; i < ni; ++i)
+          radius[i] += c[i] * std::sqrt(nw[2 * i] * nw[2 * i] + nw[2 * i + 1] * nw[2 * i + 1]);
+    } else {
+      add(0, wall_flux_, wall_lambda_);
     }
-  if (j1 == nj)
-    for (int i = 0; i < ni; ++i) add(m.node(i, nj - 1), far_flux_[i], far_lambda_[i]);
+  }
+  if (j1 == nj) add(static_cast<std::size_t>(m.node(0, nj - 1)), far_flux_, far_lambda_);
 }
 
 }  // namespace flutterlab::flow

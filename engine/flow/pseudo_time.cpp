@@ -96,20 +96,36 @@ struct RowNodes {
   std::size_t operator()(int j) const { return static_cast<std::size_t>(j) * ni; }
 };
 
-// The left-hand side R(U) + c_new V U / dt + s of nodes [n0, n1), from the residual's arrays.
-FLUTTERLAB_VECTOR_CLONES void left_hand_side(const std::vector<Conserved>& U, const PseudoTimeProblem& p,
-                                             const Residual& res, std::vector<Conserved>& R, std::size_t n0,
-                                             std::size_t n1) {
-  const std::vector<double>& V = *p.V;
+// The left-hand side R(U) + c_new V U / dt + s of nodes [n0, n1), from the residual's arrays; one
+// loop per combination of terms (Time: the physical-time term, Source: s), so the loop has no branch.
+template <bool Time, bool Source>
+FLUTTERLAB_VECTOR_CLONES void left_hand_side_of(const Conserved* U, const double* V, const Conserved* flux,
+                                                const Conserved* dissipation, const Conserved* source,
+                                                double c_new, double dt, Conserved* R, std::size_t n0,
+                                                std::size_t n1) {
+#pragma GCC ivdep
   for (std::size_t n = n0; n < n1; ++n) {
-    const double w = p.time.active() ? p.time.c_new * V[n] / p.time.dt : 0.0;
+    const double w = Time ? c_new * V[n] / dt : 0.0;
     for (int q = 0; q < 4; ++q) {
-      double r = res.flux[n][q] - res.dissipation[n][q];
-      if (p.time.active()) r += w * U[n][q];
-      if (p.source) r += (*p.source)[n][q];
+      double r = flux[n][q] - dissipation[n][q];
+      if constexpr (Time) r += w * U[n][q];
+      if constexpr (Source) r += source[n][q];
       R[n][q] = r;
     }
   }
+}
+
+void left_hand_side(const std::vector<Conserved>& U, const PseudoTimeProblem& p, const Residual& res,
+                    std::vector<Conserved>& R, std::size_t n0, std::size_t n1) {
+  const Conserved* source = p.source ? p.source->data() : nullptr;
+  const double c_new = p.time.c_new, dt = p.time.dt;
+  auto run = [&](auto f) {
+    f(U.data(), p.V->data(), res.flux.data(), res.dissipation.data(), source, c_new, dt, R.data(), n0, n1);
+  };
+  if (p.time.active())
+    source ? run(left_hand_side_of<true, true>) : run(left_hand_side_of<true, false>);
+  else
+    source ? run(left_hand_side_of<false, true>) : run(left_hand_side_of<false, false>);
 }
 
 // Where a step's caller wants the left-hand side at the step's result (pseudo_time_step_and_residual);
@@ -184,18 +200,24 @@ double steady_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, Pseudo
   return rms_of_squares(s.square);
 }
 
-// Dual time over nodes [n0, n1): the physical-time term at U(0) and the known part.
-FLUTTERLAB_VECTOR_CLONES void dual_time_term(const PseudoTimeProblem& p, PseudoTimeScratch& s, std::size_t n0,
-                                             std::size_t n1) {
-  const std::vector<double>& V = *p.V;
-  const double c_new = p.time.c_new, dt = p.time.dt;
+// Dual time over nodes [n0, n1): the physical-time term at U(0) and the known part (Source: s).
+template <bool Source>
+FLUTTERLAB_VECTOR_CLONES void dual_time_term_of(const double* V, const Conserved* U0, const Conserved* source,
+                                                double c_new, double dt, Conserved* T, std::size_t n0,
+                                                std::size_t n1) {
+#pragma GCC ivdep
   for (std::size_t n = n0; n < n1; ++n) {
     const double w = c_new * V[n] / dt;
-    if (p.source)
-      for (int q = 0; q < 4; ++q) s.T[n][q] = w * s.U0[n][q] + (*p.source)[n][q];
-    else
-      for (int q = 0; q < 4; ++q) s.T[n][q] = w * s.U0[n][q];
+    for (int q = 0; q < 4; ++q) T[n][q] = Source ? w * U0[n][q] + source[n][q] : w * U0[n][q];
   }
+}
+
+void dual_time_term(const PseudoTimeProblem& p, PseudoTimeScratch& s, std::size_t n0, std::size_t n1) {
+  if (p.source)
+    dual_time_term_of<true>(p.V->data(), s.U0.data(), p.source->data(), p.time.c_new, p.time.dt, s.T.data(),
+                            n0, n1);
+  else
+    dual_time_term_of<false>(p.V->data(), s.U0.data(), nullptr, p.time.c_new, p.time.dt, s.T.data(), n0, n1);
 }
 
 // Dual time, stage k over nodes [n0, n1): at the first stage the point-implicit factors dtau* / V
