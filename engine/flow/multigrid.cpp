@@ -88,18 +88,36 @@ void CoarseLevels::cycle(std::size_t l, std::size_t depth, const std::vector<Con
       pseudo_time_step(c.U, p, c.scratch);
     }
   }
-  // The correction, interpolated to the finer level, smoothed there and added.
+  // The correction, interpolated to the finer level, smoothed there and added: the change of each
+  // coarse node first, then per finer node the weighted sum of its coarse nodes' changes (without
+  // smoothing, added to the finer solution in the same loop).
+  c.delta.resize(nc);
+  for_nodes(parallel_, nic, c.mesh.nj(), [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k)
+      for (int q = 0; q < 4; ++q) c.delta[k][q] = c.U[k][q] - c.U_start[k][q];
+  });
+  auto interpolated = [&](std::size_t f) {
+    const Transfer& t = c.from_finer[f];
+    Conserved d{0, 0, 0, 0};
+    for (int m = 0; m < t.count; ++m)
+      for (int q = 0; q < 4; ++q) d[q] += t.weight[m] * c.delta[t.coarse[m]][q];
+    return d;
+  };
+  const ResidualSmoothing& smoothing = correction_smoothers_[l];
+  if (smoothing.epsilon() <= 0.0) {
+    for_nodes(parallel_, c.finer_ni, c.finer_nj, [&](std::size_t f0, std::size_t f1) {
+      for (std::size_t f = f0; f < f1; ++f) {
+        const Conserved d = interpolated(f);
+        for (int q = 0; q < 4; ++q) U_finer[f][q] += d[q];
+      }
+    });
+    return;
+  }
   c.correction.resize(U_finer.size());
   for_nodes(parallel_, c.finer_ni, c.finer_nj, [&](std::size_t f0, std::size_t f1) {
-    for (std::size_t f = f0; f < f1; ++f) {
-      const Transfer& t = c.from_finer[f];
-      Conserved& d = c.correction[f];
-      d = Conserved{0, 0, 0, 0};
-      for (int m = 0; m < t.count; ++m)
-        for (int q = 0; q < 4; ++q) d[q] += t.weight[m] * (c.U[t.coarse[m]][q] - c.U_start[t.coarse[m]][q]);
-    }
+    for (std::size_t f = f0; f < f1; ++f) c.correction[f] = interpolated(f);
   });
-  correction_smoothers_[l].apply(c.correction, parallel_);
+  smoothing.apply(c.correction, parallel_);
   for_nodes(parallel_, c.finer_ni, c.finer_nj, [&](std::size_t f0, std::size_t f1) {
     for (std::size_t f = f0; f < f1; ++f)
       for (int q = 0; q < 4; ++q) U_finer[f][q] += c.correction[f][q];

@@ -93,7 +93,7 @@ class CoarseLevels {
     mesh::FaceGeometry g, sweep_prev;  // faces; the sweeps of the step before (BDF2)
     mesh::MovingFaces moving;          // dual time: the arrays g and V had before the last move
     bool bdf2 = false;
-    std::vector<Conserved> U, U_start, P, L, correction;
+    std::vector<Conserved> U, U_start, P, L, correction, delta;  // delta: U - U_start
     PseudoTimeScratch scratch;
   };
   void cycle(std::size_t l, std::size_t depth, const std::vector<Conserved>& L_finer,
