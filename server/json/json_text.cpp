@@ -103,11 +103,18 @@ class StrictSax {
     for (const Frame& f : frames_) {
       if (f.object) {
         if (f.keys.empty()) break;  // no key read yet in this object
-        p += (p.empty() ? "" : ".") + f.key;
+        if (!p.empty()) p += '.';
+        p += f.key;
       } else {
         const bool last = &f == &frames_.back();
         const std::size_t i = (pending && last) ? f.index : f.index - 1;
-        if (pending && last ? true : f.index > 0) p += "[" + std::to_string(i) + "]";
+        // Appended piece by piece: GCC 12 warned (-Wrestrict, wrongly) of overlapping copies in
+        // "[" + std::to_string(i) + "]".
+        if (pending && last ? true : f.index > 0) {
+          p += '[';
+          p += std::to_string(i);
+          p += ']';
+        }
       }
     }
     return p;
