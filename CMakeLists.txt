@@ -62,14 +62,8 @@ endif()
 # (FLUTTERLAB_NATIVE, or a clone with AVX-512) gives the same bits as the portable build.
 target_compile_options(flutterlab_warnings INTERFACE -fno-math-errno -ffp-contract=off)
 
-# --- engine version: stamped into every result and the cache key --------------------------------
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE FLUTTERLAB_GIT_SHA
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT FLUTTERLAB_GIT_SHA)
-  set(FLUTTERLAB_GIT_SHA "unknown")
-endif()
-set(FLUTTERLAB_ENGINE_VERSION "${PROJECT_VERSION}+${FLUTTERLAB_GIT_SHA}")
+# The engine version (stamped into every result and the cache key) is written by engine/CMakeLists.txt
+# at configure and at every build (cmake/engine_version.cmake).
 
 enable_testing()
 include(GoogleTest)

@@ -15,10 +15,20 @@ function(flutterlab_engine_library folder)
   endif()
 endfunction()
 
-configure_file(core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/engine/core/version.hpp @ONLY)
+# The engine version header: project version + git commit, written at configure (so it exists for
+# the first build) and again at every build, so that a build after new commits stamps them into
+# its results and cache keys without a new configure (the file changes only with the commit).
+set(version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/engine/core/version.hpp)
+set(version_args -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPROJECT_VERSION=${PROJECT_VERSION}
+    -DIN=${CMAKE_CURRENT_SOURCE_DIR}/core/version.hpp.in -DOUT=${version_header}
+    -P ${PROJECT_SOURCE_DIR}/cmake/engine_version.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${version_args})
+add_custom_target(flutterlab_engine_version COMMAND ${CMAKE_COMMAND} ${version_args}
+  BYPRODUCTS ${version_header} COMMENT "Engine version" VERBATIM)
 
 flutterlab_engine_library(core        DEPS Eigen3::Eigen flutterlab_common)
 target_include_directories(flutterlab_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(flutterlab_core flutterlab_engine_version)
 flutterlab_engine_library(geometry    DEPS flutterlab_core)
 flutterlab_engine_library(mesh        DEPS flutterlab_geometry)
 flutterlab_engine_library(flow        DEPS flutterlab_mesh)
