@@ -8,3 +8,11 @@
 #else
 #define FLUTTERLAB_VECTOR_CLONES
 #endif
+
+// FLUTTERLAB_IVDEP before a loop: its iterations carry no dependence through memory (GCC's ivdep;
+// other compilers get no hint, and the bits are the same either way).
+#if defined(__GNUC__) && !defined(__clang__)
+#define FLUTTERLAB_IVDEP _Pragma("GCC ivdep")
+#else
+#define FLUTTERLAB_IVDEP
+#endif

@@ -33,9 +33,9 @@ struct RiemannRow {
   const double* w;
   const FarfieldOutside* outside;  // per node, or null: `free`
   FarfieldOutside free;
-  // Scratch per node: unit normal, normal speed and sound speed at the boundary, entropy, and the
-  // invariants' normal velocities inside and outside.
-  double *nhx, *nhy, *vn, *cb, *s, *vni, *vne;
+  // Scratch per node: |n|, unit normal, normal speed and sound speed at the boundary, entropy, and
+  // the invariants' normal velocities inside and outside.
+  double *len, *nhx, *nhy, *vn, *cb, *s, *vni, *vne;
   char* out;  // the flow leaves the domain
   Conserved* flux;
   double* lambda;
@@ -53,7 +53,7 @@ template <bool Free>
 FLUTTERLAB_VECTOR_CLONES void riemann_invariants(const RiemannRow& row, int i0, int i1) {
   const RiemannRow r = row;
   const double g1 = gamma_gas - 1.0;
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (int i = i0; i < i1; ++i) {
     const double nx = r.n[2 * i], ny = r.n[2 * i + 1];
     const double len = std::sqrt(nx * nx + ny * ny);
@@ -64,7 +64,7 @@ FLUTTERLAB_VECTOR_CLONES void riemann_invariants(const RiemannRow& row, int i0, 
     const double r_out = vni + 2.0 * r.c[i] / g1;
     const double r_in = vne - 2.0 * e.c / g1;
     const double vn = 0.5 * (r_out + r_in);
-    r.nhx[i] = hx, r.nhy[i] = hy, r.vni[i] = vni, r.vne[i] = vne, r.vn[i] = vn;
+    r.len[i] = len, r.nhx[i] = hx, r.nhy[i] = hy, r.vni[i] = vni, r.vne[i] = vne, r.vn[i] = vn;
     r.cb[i] = 0.25 * g1 * (r_out - r_in);
     r.out[i] = vn - vb > 0.0;
   }
@@ -80,7 +80,7 @@ template <bool Free, bool Lambda>
 FLUTTERLAB_VECTOR_CLONES void riemann_flux(const RiemannRow& row, int i0, int i1) {
   const RiemannRow r = row;
   const double g1 = gamma_gas - 1.0;
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (int i = i0; i < i1; ++i) {
     const double nx = r.n[2 * i], ny = r.n[2 * i + 1], w = r.w[i];
     const double hx = r.nhx[i], hy = r.nhy[i], vn = r.vn[i], c = r.cb[i];
@@ -97,8 +97,7 @@ FLUTTERLAB_VECTOR_CLONES void riemann_flux(const RiemannRow& row, int i0, int i1
     const double ub = Ub[1] / Ub[0], vb = Ub[2] / Ub[0], pb = pressure(Ub);
     const Conserved f = flux_normal(Ub, ub, vb, pb, Vec2(nx, ny));
     for (int q = 0; q < 4; ++q) r.flux[i][q] = f[q] - w * Ub[q];
-    if constexpr (Lambda)
-      r.lambda[i] = std::abs(ub * nx + vb * ny - w) + sound_speed(Ub[0], pb) * std::sqrt(nx * nx + ny * ny);
+    if constexpr (Lambda) r.lambda[i] = std::abs(ub * nx + vb * ny - w) + sound_speed(Ub[0], pb) * r.len[i];
   }
 }
 
@@ -139,6 +138,7 @@ void EulerResidual::farfield_terms(const mesh::FaceGeometry& g, bool with_spectr
                        s + 4 * n,
                        s + 5 * n,
                        s + 6 * n,
+                       s + 7 * n,
                        riemann_out_.data(),
                        flux.data(),
                        lambda.data()};
@@ -172,28 +172,30 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::boundaries(const mesh::FaceGeometry
                  const std::vector<double>& lambda) {
     Conserved* f = flux + base;
     const Conserved* b = row_flux.data();
-#pragma GCC ivdep
+    FLUTTERLAB_IVDEP
     for (int i = 0; i < ni; ++i)
       for (int q = 0; q < 4; ++q) f[i][q] += b[i][q];
-    if (radius)
-#pragma GCC ivdep
+    if (radius) {
+      FLUTTERLAB_IVDEP
       for (int i = 0; i < ni; ++i) radius[base + i] += lambda[i];
+    }
   };
   if (j0 == 0) {  // the wall row: nodes 0 .. ni - 1
     if (options_.inner == InnerBoundary::wall) {
       const double* nw = g.wall_normal.front().data();  // x and y interleaved
       const double* sweep = g.wall_sweep.data();
       const double *p = p_.data(), *c = c_.data();
-#pragma GCC ivdep
+      FLUTTERLAB_IVDEP
       for (int i = 0; i < ni; ++i) {
         flux[i][1] += p[i] * nw[2 * i];
         flux[i][2] += p[i] * nw[2 * i + 1];
         flux[i][3] += p[i] * sweep[i];
       }
-      if (radius)
-#pragma GCC ivdep
+      if (radius) {
+        FLUTTERLAB_IVDEP
         for (int i = 0; i < ni; ++i)
           radius[i] += c[i] * std::sqrt(nw[2 * i] * nw[2 * i] + nw[2 * i + 1] * nw[2 * i + 1]);
+      }
     } else {
       add(0, wall_flux_, wall_lambda_);
     }

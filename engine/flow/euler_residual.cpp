@@ -33,7 +33,7 @@ EulerResidual::EulerResidual(const mesh::OMesh& mesh, const mesh::EdgeTopology& 
   wall_flux_.resize(static_cast<std::size_t>(ni));
   far_lambda_.assign(static_cast<std::size_t>(ni), 0.0);
   wall_lambda_.assign(static_cast<std::size_t>(ni), 0.0);
-  riemann_scratch_.assign(7 * static_cast<std::size_t>(ni), 0.0);
+  riemann_scratch_.assign(8 * static_cast<std::size_t>(ni), 0.0);
   riemann_out_.assign(static_cast<std::size_t>(ni), 0);
   set_parallel(nullptr);
 }
@@ -115,7 +115,7 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate_rows(const mesh::FaceGeome
   if (j0 > 0) {  // the j-faces from the row below this chunk
     const Index base = static_cast<Index>(j0 - 1) * ni;
     point_at(k, lap_j_, nu_j_, *spare);
-#pragma GCC ivdep
+    FLUTTERLAB_IVDEP
     for (Index i = 0; i < ni; ++i)
       k.face<Lambda, Dissipation>(base + i, base + i + ni, n_i_edges + base + i, i);
     prev = spare;  // as after a row of the loop below: `next` free, `spare` the buffer `prev` is
@@ -123,13 +123,13 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate_rows(const mesh::FaceGeome
   for (int j = j0; j < j1; ++j) {
     const Index base = static_cast<Index>(j) * ni;
     point_at(k, lap_i_, nu_i_, faces.i);
-#pragma GCC ivdep
+    FLUTTERLAB_IVDEP
     for (Index i = 0; i + 1 < ni; ++i) k.face<Lambda, Dissipation>(base + i, base + i + 1, base + i, i);
     k.face<Lambda, Dissipation>(base + ni - 1, base, base + ni - 1, ni - 1);
     const RowFaces* up = &no_faces_;  // j-faces to the row above (none beyond the far field)
     if (j + 1 < nj) {
       point_at(k, lap_j_, nu_j_, *next);
-#pragma GCC ivdep
+      FLUTTERLAB_IVDEP
       for (Index i = 0; i < ni; ++i)
         k.face<Lambda, Dissipation>(base + i, base + i + ni, n_i_edges + base + i, i);
       up = next;
@@ -150,7 +150,7 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::evaluate_rows(const mesh::FaceGeome
       }
     };
     node(0, ni - 1);
-#pragma GCC ivdep
+    FLUTTERLAB_IVDEP
     for (Index i = 1; i < ni; ++i) node(i, i - 1);
     if (j + 1 < nj) {
       prev = next;
@@ -168,7 +168,7 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::node_arrays(const std::vector<Conse
   const std::size_t n0 = static_cast<std::size_t>(j0) * ni, n1 = static_cast<std::size_t>(j1) * ni;
   double *U0 = U_.q[0].data(), *U1 = U_.q[1].data(), *U2 = U_.q[2].data(), *U3 = U_.q[3].data();
   double *u = u_.data(), *v = v_.data(), *p = p_.data(), *c = c_.data();
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (std::size_t n = n0; n < n1; ++n) {
     const double r = U[n][0], ru = U[n][1], rv = U[n][2], E = U[n][3];
     U0[n] = r, U1[n] = ru, U2[n] = rv, U3[n] = E;
@@ -196,7 +196,7 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::node_arrays(const std::vector<Conse
   for (int j = j0; j < j1; ++j) {
     const Index base = static_cast<Index>(j) * ni;
     along(lap_i_, nu_i_, base, base + ni - 1, base + 1);  // around the O
-#pragma GCC ivdep
+    FLUTTERLAB_IVDEP
     for (Index n = base + 1; n < base + ni - 1; ++n) along(lap_i_, nu_i_, n, n - 1, n + 1);
     along(lap_i_, nu_i_, base + ni - 1, base + ni - 2, base);
   }
@@ -213,7 +213,7 @@ FLUTTERLAB_VECTOR_CLONES void EulerResidual::j_differences(int j0, int j1) const
   };
   const Index n0 = static_cast<Index>(std::max(j0, 1)) * ni,
               n1 = static_cast<Index>(std::min(j1, nj - 1)) * ni;
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (Index n = n0; n < n1; ++n) along(lap_j_, nu_j_, n, n - ni, n + ni);
 }
 

@@ -137,7 +137,7 @@ class EulerResidual {
   // the chunk with the row only adds them.
   mutable std::vector<Conserved> far_flux_, wall_flux_;
   mutable std::vector<double> far_lambda_, wall_lambda_;
-  // The Riemann boundary's per-node scratch of one row (boundary_conditions.cpp): 7 arrays of ni
+  // The Riemann boundary's per-node scratch of one row (boundary_conditions.cpp): 8 arrays of ni
   // values, and whether the flow leaves there.
   mutable std::vector<double> riemann_scratch_;
   mutable std::vector<char> riemann_out_;

@@ -51,7 +51,7 @@ FLUTTERLAB_VECTOR_CLONES void stage_residual(const std::vector<Conserved>& flux,
   const double* d = dissipation.front().data();
   const double* t = time_term.front().data();
   double* r = R.front().data();
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (std::size_t k = 4 * n0; k < n; ++k) r[k] = f[k] - d[k] + t[k];
 }
 
@@ -59,7 +59,7 @@ FLUTTERLAB_VECTOR_CLONES void stage_residual(const std::vector<Conserved>& flux,
 FLUTTERLAB_VECTOR_CLONES void stage_update(const std::vector<Conserved>& U0, const double* factor,
                                            const std::vector<Conserved>& R, std::vector<Conserved>& U,
                                            std::size_t n0, std::size_t n1) {
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (std::size_t n = n0; n < n1; ++n)
     for (int q = 0; q < 4; ++q) U[n][q] = U0[n][q] - factor[n] * R[n][q];
 }
@@ -103,7 +103,7 @@ FLUTTERLAB_VECTOR_CLONES void left_hand_side_of(const Conserved* U, const double
                                                 const Conserved* dissipation, const Conserved* source,
                                                 double c_new, double dt, Conserved* R, std::size_t n0,
                                                 std::size_t n1) {
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (std::size_t n = n0; n < n1; ++n) {
     const double w = Time ? c_new * V[n] / dt : 0.0;
     for (int q = 0; q < 4; ++q) {
@@ -205,7 +205,7 @@ template <bool Source>
 FLUTTERLAB_VECTOR_CLONES void dual_time_term_of(const double* V, const Conserved* U0, const Conserved* source,
                                                 double c_new, double dt, Conserved* T, std::size_t n0,
                                                 std::size_t n1) {
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (std::size_t n = n0; n < n1; ++n) {
     const double w = c_new * V[n] / dt;
     for (int q = 0; q < 4; ++q) T[n][q] = Source ? w * U0[n][q] + source[n][q] : w * U0[n][q];

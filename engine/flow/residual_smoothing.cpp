@@ -77,7 +77,9 @@ namespace {
 typedef double Double4 __attribute__((vector_size(32)));
 // Returned by value from these inline helpers only, never across a library boundary, so GCC's note
 // that the ABI of such a return differs between baseline and AVX code does not apply.
-#if defined(__GNUC__) && !defined(__clang__)
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wpsabi"
+#elif defined(__GNUC__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 inline Double4 load4(const double* a) {

@@ -22,24 +22,6 @@ EdgeTopology make_edge_topology(const OMesh& m) {
 
 namespace {
 
-// Rotation by -90 degrees: the normal to the right of a path segment d.
-inline Vec2 right_normal(const Vec2& d) { return {d.y(), -d.x()}; }
-
-// One segment P -> Q of a dual face, moving linearly from (p0, q0) to (p1, q1) during dt, oriented
-// so that right_normal(Q - P) points from a to b (edges) or out of the fluid (boundaries).
-struct Segment {
-  Vec2 n;    // the normal at the end, or at mid-motion (NormalsAt)
-  double s;  // the rate of the area it sweeps
-  double f;  // its share of the area of the dual cell on its left at the end: 1/2 side midpoint . normal
-};
-inline Segment segment(const Vec2& p0, const Vec2& q0, const Vec2& p1, const Vec2& q1, double inv_dt,
-                       bool at_end) {
-  const Vec2 n_mid = right_normal(0.5 * ((q0 + q1) - (p0 + p1)));
-  const Vec2 n1 = right_normal(q1 - p1);
-  return {at_end ? n1 : n_mid, 0.5 * ((p1 - p0) + (q1 - q0)).dot(n_mid) * inv_dt, 0.25 * (p1 + q1).dot(n1)};
-}
-inline Vec2 mid(const std::vector<Vec2>& x, Index a, Index b) { return Vec2(0.5 * (x[a] + x[b])); }
-
 // The node positions and cell centroids at x0 and x1 with x and y in arrays of their own, so that
 // the loops over a row's faces vectorise: the arithmetic of `segment` and `mid` per coordinate.
 struct Coordinates {
@@ -52,7 +34,7 @@ struct Coordinates {
 FLUTTERLAB_VECTOR_CLONES void split_coordinates(const std::vector<Vec2>& x, double* xx, double* xy,
                                                 std::size_t n0, std::size_t n1) {
   const double* v = x.front().data();
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (std::size_t n = n0; n < n1; ++n) xx[n] = v[2 * n], xy[n] = v[2 * n + 1];
 }
 
@@ -63,13 +45,17 @@ FLUTTERLAB_VECTOR_CLONES void cell_centroids(int ni, const double* x, double* c,
     const double* row = x + static_cast<std::size_t>(j) * ni;
     const double* up = row + ni;
     double* out = c + static_cast<std::size_t>(j) * ni;
-#pragma GCC ivdep
+    FLUTTERLAB_IVDEP
     for (int i = 0; i + 1 < ni; ++i) out[i] = 0.25 * (((row[i] + row[i + 1]) + up[i + 1]) + up[i]);
     out[ni - 1] = 0.25 * (((row[ni - 1] + row[0]) + up[0]) + up[ni - 1]);
   }
 }
 
-// `segment` coordinate by coordinate: the normal (nx, ny), the sweep rate s and the area share f.
+// One segment P -> Q of a dual face, moving linearly from (p0, q0) to (p1, q1) during dt, oriented so
+// that its normal, the segment turned by -90 degrees, points from a to b (edges) or out of the fluid
+// (boundaries): the normal (nx, ny) at the end or at mid-motion (AtEnd), the rate s of the area it
+// sweeps (the mean velocity of its ends . the mid-motion normal), and its share f of the area of the
+// dual cell on its left at the end (1/2 its midpoint . its normal).
 template <bool AtEnd>
 inline void segment_xy(double p0x, double p0y, double q0x, double q0y, double p1x, double p1y, double q1x,
                        double q1y, double inv_dt, double& nx, double& ny, double& s, double& f) {
@@ -105,6 +91,26 @@ inline void edge_face(const Coordinates& p, Index a, Index b, std::size_t ca, st
   sweep = w;
 }
 
+// The face of a wall or far-field node n: the half edges from the midpoint of the edge to node
+// `before` to n and from n to the midpoint of the edge to node `after`.
+template <bool AtEnd>
+inline void boundary_face(const Coordinates& p, Index n, Index before, Index after, Vec2& normal,
+                          double& sweep, double* share) {
+  const double b0x = 0.5 * (p.x0x[before] + p.x0x[n]), b0y = 0.5 * (p.x0y[before] + p.x0y[n]);
+  const double b1x = 0.5 * (p.x1x[before] + p.x1x[n]), b1y = 0.5 * (p.x1y[before] + p.x1y[n]);
+  const double a0x = 0.5 * (p.x0x[n] + p.x0x[after]), a0y = 0.5 * (p.x0y[n] + p.x0y[after]);
+  const double a1x = 0.5 * (p.x1x[n] + p.x1x[after]), a1y = 0.5 * (p.x1y[n] + p.x1y[after]);
+  double nx = 0.0, ny = 0.0, w = 0.0, sx, sy, ss;
+  segment_xy<AtEnd>(b0x, b0y, p.x0x[n], p.x0y[n], b1x, b1y, p.x1x[n], p.x1y[n], p.inv_dt, sx, sy, ss,
+                    share[0]);
+  nx += sx, ny += sy, w += ss;
+  segment_xy<AtEnd>(p.x0x[n], p.x0y[n], a0x, a0y, p.x1x[n], p.x1y[n], a1x, a1y, p.inv_dt, sx, sy, ss,
+                    share[1]);
+  nx += sx, ny += sy, w += ss;
+  normal = Vec2(nx, ny);
+  sweep = w;
+}
+
 // Row j's i-edges ((i, j) -> (i + 1, j), from the centroid of cell (i, j - 1) to that of (i, j);
 // First: not the wall row, Second: not the far-field row) and, unless it is the far-field row,
 // its j-edges ((i, j) -> (i, j + 1), from cell (i, j) to cell (i - 1, j)).
@@ -113,7 +119,7 @@ FLUTTERLAB_VECTOR_CLONES void row_faces(const Coordinates& p, int ni, int j, std
                                         double* normal, double* sweep, double* share) {
   const std::size_t row = static_cast<std::size_t>(j) * ni;
   const std::size_t below = First ? row - static_cast<std::size_t>(ni) : row;  // cells of row j - 1
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (int i = 0; i + 1 < ni; ++i) {
     const std::size_t e = row + i;
     edge_face<AtEnd, First, Second>(p, static_cast<Index>(e), static_cast<Index>(e + 1), below + i, row + i,
@@ -126,7 +132,7 @@ FLUTTERLAB_VECTOR_CLONES void row_faces(const Coordinates& p, int ni, int j, std
     const std::size_t e0 = n_i_edges + row;
     edge_face<AtEnd, true, true>(p, static_cast<Index>(row), static_cast<Index>(row + ni), row, last,
                                  normal + 2 * e0, sweep[e0], share + 2 * e0);
-#pragma GCC ivdep
+    FLUTTERLAB_IVDEP
     for (int i = 1; i < ni; ++i) {
       const std::size_t n = row + i, e = e0 + i;
       edge_face<AtEnd, true, true>(p, static_cast<Index>(n), static_cast<Index>(n + ni), n, n - 1,
@@ -175,7 +181,7 @@ FLUTTERLAB_VECTOR_CLONES void row_areas(const double* share, int ni, int j, std:
   const std::size_t row = static_cast<std::size_t>(j) * ni, up = n_i_edges + row,
                     down = up - static_cast<std::size_t>(ni);
   areas[row] = node_area<Inner, Outer, true>(share, row, row + ni - 1, down, up, boundary);
-#pragma GCC ivdep
+  FLUTTERLAB_IVDEP
   for (int i = 1; i < ni; ++i)
     areas[row + i] =
         node_area<Inner, Outer, false>(share, row + i, row + i - 1, down + i, up + i, boundary + i);
@@ -241,23 +247,17 @@ void compute_moving_faces(const OMesh& m, const EdgeTopology& t, const std::vect
   double* share = sc.area_share.data();
   double* wall_share = share + 2 * static_cast<std::size_t>(t.n_edges());
   double* far_share = wall_share + 2 * static_cast<std::size_t>(ni);
-  auto face = [&](const Segment* s1, const Segment* s2, Vec2& normal, double& sweep, double* f) {
-    Vec2 n(0.0, 0.0);
-    double w = 0.0;
-    f[0] = f[1] = 0.0;
-    if (s1) n += s1->n, w += s1->s, f[0] = s1->f;
-    if (s2) n += s2->n, w += s2->s, f[1] = s2->f;
-    normal = n;
-    sweep = w;
-  };
   auto boundary = [&](int j, bool wall) {  // the wall along increasing i, the far field along decreasing i
     for (int i = 0; i < ni; ++i) {
       const Index n = m.node(i, j), before = m.node(wall ? i - 1 : i + 1, j),
                   after = m.node(wall ? i + 1 : i - 1, j);
-      const Segment s1 = segment(mid(x0, before, n), x0[n], mid(x1, before, n), x1[n], inv_dt, at_end);
-      const Segment s2 = segment(x0[n], mid(x0, n, after), x1[n], mid(x1, n, after), inv_dt, at_end);
-      face(&s1, &s2, (wall ? g.wall_normal : g.far_normal)[i], (wall ? g.wall_sweep : g.far_sweep)[i],
-           (wall ? wall_share : far_share) + 2 * i);
+      Vec2& normal = (wall ? g.wall_normal : g.far_normal)[i];
+      double& sweep = (wall ? g.wall_sweep : g.far_sweep)[i];
+      double* f = (wall ? wall_share : far_share) + 2 * i;
+      if (at_end)
+        boundary_face<true>(p, n, before, after, normal, sweep, f);
+      else
+        boundary_face<false>(p, n, before, after, normal, sweep, f);
     }
   };
   double* normal = g.edge_normal.front().data();

@@ -222,15 +222,22 @@ int fields_command(const Args& args) {
     } else {
       const bool lo = f.contains("minimum") || f.contains("exclusive_minimum");
       const bool hi = f.contains("maximum") || f.contains("exclusive_maximum");
-      if (lo)
-        range += (f.contains("minimum") ? "[" + f["minimum"].dump() : "(" + f["exclusive_minimum"].dump());
-      else if (hi)
+      // Appended piece by piece: GCC 12 warned (-Wrestrict, wrongly) of overlapping copies in
+      // "[" + f["minimum"].dump().
+      const bool closed_lo = f.contains("minimum"), closed_hi = f.contains("maximum");
+      if (lo) {
+        range += closed_lo ? '[' : '(';
+        range += f[closed_lo ? "minimum" : "exclusive_minimum"].dump();
+      } else if (hi) {
         range += "(-inf";
-      if (hi)
-        range +=
-            ", " + (f.contains("maximum") ? f["maximum"].dump() + "]" : f["exclusive_maximum"].dump() + ")");
-      else if (lo)
+      }
+      if (hi) {
+        range += ", ";
+        range += f[closed_hi ? "maximum" : "exclusive_maximum"].dump();
+        range += closed_hi ? ']' : ')';
+      } else if (lo) {
         range += ", inf)";
+      }
     }
     std::string def = f["default"].is_string() ? f["default"].get<std::string>() : f["default"].dump();
     if (def.size() > 20) def = def.substr(0, 17) + "...";
