@@ -6,7 +6,8 @@
 // Each pair also checks that both runs ended on the same bits (the state vector and the loads).
 // The machine is shared: each report gives the load average, the two-core capacity of the
 // moment (two threads' work against one's; 2.0 = a free second core) and the pool's hand-out
-// cost (which says whether the two cores share a cache), and --capacity prints only the capacity
+// cost and the cost of reading a block the other core wrote (which say whether the two cores share
+// a cache), and --capacity prints only the capacity
 // (to wait for a quiet moment).
 // Usage: bench_euler_threads [--runs N] [--threads T] [--min-nodes K] [--capacity]
 #include <sys/resource.h>
@@ -143,6 +144,49 @@ double hand_out_us(ParallelRows& pool) {
   return 1e6 * std::chrono::duration<double>(Clock::now() - t0).count() / loops;
 }
 
+// What reading a block the other core just wrote costs now: microseconds per 8-KB block (two rows
+// of the paper mesh's 128 nodes, one component: a chunk's halo of one array), and nanoseconds per
+// 64-byte line. Each round is two loops of two chunks on a pool that does not steal (each chunk on
+// its own thread): the worker writes its block, then the caller sums the worker's block, against
+// the same rounds with the caller summing a block of its own. The residual's chunks read a few such
+// blocks of the rows beside theirs at every pass (docs/engine.md, "Threads").
+struct RemoteRead {
+  double block_us = 0.0, line_ns = 0.0;
+};
+RemoteRead remote_read_cost() {
+  server::RowThreadPool pool(2, 1, false);
+  std::vector<double> theirs(1024, 1.0), mine(1024, 1.0);
+  double sink = 0.0;
+  auto rounds = [&](bool remote) {
+    auto write = [&](int c, int, int) {
+      std::vector<double>& v = c == 1 ? theirs : mine;
+      for (double& x : v) x += 1.0;
+    };
+    auto read = [&](int c, int, int) {
+      if (c != 0) return;
+      const std::vector<double>& v = remote ? theirs : mine;
+      double t = 0.0;
+      for (double x : v) t += x;
+      sink += t;
+    };
+    const int n = 20000;
+    const auto t0 = Clock::now();
+    for (int k = 0; k < n; ++k) {
+      pool.run(2, 2, ChunkFunction(write));
+      pool.run(2, 2, ChunkFunction(read));
+    }
+    return 1e6 * std::chrono::duration<double>(Clock::now() - t0).count() / n;
+  };
+  rounds(true);  // warm up
+  std::vector<double> extra;
+  for (int r = 0; r < 5; ++r) extra.push_back(rounds(true) - rounds(false));
+  RemoteRead out;
+  out.block_us = std::max(0.0, median(extra));
+  out.line_ns = 1e3 * out.block_us / (8192.0 / 64.0);
+  if (sink < 0.0) std::printf("%g", sink);  // keeps the sums
+  return out;
+}
+
 // A serial executor that splits like a two-thread pool and times each chunk: what two free cores
 // could do with the run, T - (time in split loops) + (the longer chunk of each loop), before the
 // cost of handing the loops out (measured: about a microsecond a loop on the shared machine).
@@ -187,9 +231,12 @@ int main(int argc, char** argv) {
       return 0;
     }
   server::RowThreadPool pool(threads, min_nodes);
+  const RemoteRead remote = remote_read_cost();
   std::printf(
-      "cores available %d; load average before: %s; two-core capacity %.2f; hand-out %.2f us a loop\n",
-      server::available_cores(), load_average().c_str(), two_core_capacity(), hand_out_us(pool));
+      "cores available %d; load average before: %s; two-core capacity %.2f; hand-out %.2f us a loop; "
+      "a block of 8 KB the other core wrote %.2f us to read (%.0f ns a line)\n",
+      server::available_cores(), load_average().c_str(), two_core_capacity(), hand_out_us(pool), remote.block_us,
+      remote.line_ns);
   const Ct5 ct5;
   struct Case {
     const char* name;
