@@ -235,8 +235,8 @@ int main(int argc, char** argv) {
   std::printf(
       "cores available %d; load average before: %s; two-core capacity %.2f; hand-out %.2f us a loop; "
       "a block of 8 KB the other core wrote %.2f us to read (%.0f ns a line)\n",
-      server::available_cores(), load_average().c_str(), two_core_capacity(), hand_out_us(pool), remote.block_us,
-      remote.line_ns);
+      server::available_cores(), load_average().c_str(), two_core_capacity(), hand_out_us(pool),
+      remote.block_us, remote.line_ns);
   const Ct5 ct5;
   struct Case {
     const char* name;
