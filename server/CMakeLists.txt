@@ -58,8 +58,18 @@ target_include_directories(flutterlab_store PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/
 
 # The OpenAPI contract, embedded so GET /v1/openapi.yaml answers without the source tree.
 set(openapi_file ${PROJECT_SOURCE_DIR}/api_spec/openapi.yaml)
+# As raw string literals of at most 32,768 characters each (the length every compiler must accept),
+# joined at run time (catalog_routes.cpp).
 file(READ ${openapi_file} openapi_text)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${openapi_file})
+string(LENGTH "${openapi_text}" openapi_length)
+set(openapi_pieces "")
+set(openapi_offset 0)
+while(openapi_offset LESS openapi_length)
+  string(SUBSTRING "${openapi_text}" ${openapi_offset} 32768 openapi_piece)
+  string(APPEND openapi_pieces "R\"flutterlab_yaml(${openapi_piece})flutterlab_yaml\",\n")
+  math(EXPR openapi_offset "${openapi_offset} + 32768")
+endwhile()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/server/http/openapi_embedded.inc
-     CONTENT "R\"flutterlab_yaml(@openapi_text@)flutterlab_yaml\"\n" @ONLY)
+     CONTENT "@openapi_pieces@" @ONLY)
 target_include_directories(flutterlab_http PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

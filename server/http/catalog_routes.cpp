@@ -1,6 +1,8 @@
 // GET /v1/health, /v1/presets, /v1/airfoils, /v1/case-fields, /v1/summary-fields, /v1/openapi.yaml.
 #include <httplib.h>
 
+#include <string>
+
 #include "engine/core/version.hpp"
 #include "server/http/guarded_server.hpp"
 #include "server/http/problem.hpp"
@@ -11,10 +13,18 @@ namespace flutterlab::http {
 using nlohmann::json;
 
 namespace {
-// api_spec/openapi.yaml, embedded at configure time by server/CMakeLists.txt.
-const char openapi_yaml[] =
+// api_spec/openapi.yaml, embedded at configure time by server/CMakeLists.txt in pieces.
+const char* const openapi_pieces[] = {
 #include "server/http/openapi_embedded.inc"
-    ;
+};
+const std::string& openapi_yaml() {
+  static const std::string text = [] {
+    std::string t;
+    for (const char* piece : openapi_pieces) t += piece;
+    return t;
+  }();
+  return text;
+}
 
 json airfoils_json() {
   return json::array({
@@ -81,7 +91,7 @@ void register_catalog_routes(GuardedServer& server, RouteContext& ctx) {
   });
   server.Get("/v1/openapi.yaml", [](const httplib::Request&, httplib::Response& res) {
     res.status = 200;
-    res.set_content(openapi_yaml, sizeof openapi_yaml - 1, "application/yaml");
+    res.set_content(openapi_yaml(), "application/yaml");
   });
 }
 

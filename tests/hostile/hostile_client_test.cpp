@@ -303,7 +303,7 @@ TEST_F(HostileClient, CasesThatOnlyFailedInTheWorkerAre422AtAdmission) {
                             [] {
                               std::string a = R"({"altitude_m": [)";
                               for (int i = 0; i < 100000; ++i)
-                                a += (i ? "," : "") + std::to_string(i % 20000);
+                                a.append(i ? "," : "").append(std::to_string(i % 20000));
                               return a + "]}";
                             }()),
                     422, "altitude_m"});
@@ -494,7 +494,7 @@ TEST_F(HostileClient, LargeAnswersStayBoundedAndTheMemoryWithThem) {
   const long before_kb = rss_kb(server_->pid());
   // The largest answers a request may ask for: 1,000 altitudes; past that, 422 before any work.
   std::string alts = R"({"altitude_m": [)";
-  for (int i = 0; i < 1000; ++i) alts += (i ? "," : "") + std::to_string(i * 20);
+  for (int i = 0; i < 1000; ++i) alts.append(i ? "," : "").append(std::to_string(i * 20));
   alts += "]}";
   for (int i = 0; i < 10; ++i) {
     const Answer a = raw(server_->port(), request("POST", "/v1/scaling/atmosphere", alts));
@@ -502,7 +502,7 @@ TEST_F(HostileClient, LargeAnswersStayBoundedAndTheMemoryWithThem) {
     EXPECT_LT(a.body.size(), 2u << 20);
   }
   std::string too_many = R"({"altitude_m": [)";
-  for (int i = 0; i < 100000; ++i) too_many += (i ? "," : "") + std::to_string(i % 20000);
+  for (int i = 0; i < 100000; ++i) too_many.append(i ? "," : "").append(std::to_string(i % 20000));
   too_many += "]}";
   for (int i = 0; i < 5; ++i)
     EXPECT_EQ(raw(server_->port(), request("POST", "/v1/scaling/atmosphere", too_many)).status, 422);

@@ -27,7 +27,7 @@ NewJob job_with(const std::string& hash) {
 TEST(JobStore, EachQueuedJobIsClaimedByExactlyOneWorkerAcrossConnections) {
   const auto dir = flutterlab::testing::make_temp_dir("store");
   JobStore a(dir / "db.sqlite3"), b(dir / "db.sqlite3");  // two connections to one file
-  for (int i = 0; i < 60; ++i) a.insert(job_with("h" + std::to_string(i)));
+  for (int i = 0; i < 60; ++i) a.insert(job_with(std::string("h").append(std::to_string(i))));
   std::mutex m;
   std::multiset<JobId> claimed;
   std::vector<std::thread> workers;

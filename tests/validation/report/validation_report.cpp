@@ -435,7 +435,8 @@ std::string not_reproduced(const std::string& source_dir) {
     std::smatch m;
     while (std::getline(in, line)) {
       if (line.rfind("//", 0) == 0) {
-        comment += (comment.empty() ? "" : " ") + line.substr(line.size() > 2 && line[2] == ' ' ? 3 : 2);
+        comment.append(comment.empty() ? "" : " ")
+            .append(line.substr(line.size() > 2 && line[2] == ' ' ? 3 : 2));
         continue;
       }
       if (std::regex_search(line, m, test_line))
