@@ -266,10 +266,11 @@ std::vector<FieldSpec> make_case_fields() {
                      "Threads of one Euler run: the residual, smoothing and updates split over grid rows, "
                      "and whole runs side by side (the reduced-order identification's pulse runs, the two "
                      "trials of each round of a full-Euler flutter search, the points of a sweep or map). "
-                     "0: automatic: grid loops on 1 thread for now (2 threads measured 1.33-1.46x of one "
-                     "when the 2-core machine's cores shared a cache, 0.65x when not: docs/engine.md, "
-                     "Threads), whole runs on the cores the server's workers leave the job (every core for "
-                     "flutterlab run); 1: serial; 2 or more: that many, at most the machine's cores. The "
+                     "0: automatic: the cores the server's workers leave the job (every core for flutterlab "
+                     "run), the grid loops split only while a probe once a second finds a loop's hand-out "
+                     "under 0.6 us (the cores sharing a cache: 2 threads measured 1.33-1.46x of one; with "
+                     "separate caches 0.65x, so then serial: docs/engine.md, Threads); 1: serial; 2 or more: "
+                     "that many, always split, at most the machine's cores. The "
                      "result is the same to the bit for any count, so it is not part of the result cache "
                      "key."));
 

@@ -139,8 +139,10 @@ int run_command(const Args& args) {
       models.emplace(*store, *a.data_dir);
       control.models = &*models;
     }
-    // The run has the machine to itself: numerics.threads, or every core it may run on.
-    server::RowThreadPool rows(server::threads_for_run(c->numerics.threads, 1));
+    // The run has the machine to itself: numerics.threads, or every core it may run on (its grid
+    // loops split while that pays: an adaptive pool).
+    server::RowThreadPool rows(server::threads_for_run(c->numerics.threads, 1), default_min_nodes_per_chunk,
+                               true, server::adaptive_rows(c->numerics.threads));
     control.parallel = &rows;
     server::RowThreadPool tasks(server::tasks_for_run(c->numerics.threads, 1), 1);
     control.tasks = &tasks;

@@ -150,9 +150,11 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
       StoredModels models(*ctx_.store, ctx_.data_dir);  // euler_rom: identified models, shared by every job
       control.models = &models;
       // The cores the other workers leave this job: its independent runs spread over them
-      // (tasks); its grid loops only when numerics.threads asks (threads_for_run). The result is
-      // the same for any count.
-      server::RowThreadPool rows(server::threads_for_run(c->numerics.threads, n_workers_));
+      // (tasks), and its grid loops while they pay (automatic threads: an adaptive pool), or as
+      // numerics.threads asks (threads_for_run). The result is the same for any count.
+      server::RowThreadPool rows(server::threads_for_run(c->numerics.threads, n_workers_),
+                                 default_min_nodes_per_chunk, true,
+                                 server::adaptive_rows(c->numerics.threads));
       control.parallel = &rows;
       server::RowThreadPool tasks(server::tasks_for_run(c->numerics.threads, n_workers_), 1);
       control.tasks = &tasks;

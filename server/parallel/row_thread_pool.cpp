@@ -31,10 +31,13 @@ constexpr int chunks_of(std::uint64_t w) { return static_cast<int>((w >> 32) & 0
 constexpr std::uint64_t claimed_of(std::uint64_t w) { return w & 0xffffffffULL; }
 }  // namespace
 
-RowThreadPool::RowThreadPool(int threads, int min_nodes_per_chunk, bool steal)
+RowThreadPool::RowThreadPool(int threads, int min_nodes_per_chunk, bool steal, bool adaptive,
+                             double hand_out_limit_us)
     : threads_(std::clamp(threads, 1, max_threads)),
       min_nodes_(std::max(1, min_nodes_per_chunk)),
-      steal_(steal) {
+      steal_(steal),
+      adaptive_(adaptive && threads_ > 1),
+      hand_out_limit_us_(hand_out_limit_us) {
   for (int k = 1; k < threads_; ++k) workers_.emplace_back([this, k] { worker(k); });
 }
 
@@ -47,13 +50,13 @@ RowThreadPool::~RowThreadPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void RowThreadPool::take_chunks(int own) {
+void RowThreadPool::take_chunks(int own, bool steal) {
   std::uint64_t w = loop_.load(std::memory_order_acquire);
   for (;;) {
     const int chunks = chunks_of(w);
     const std::uint64_t all = (1ULL << chunks) - 1, free = all & ~claimed_of(w);
     const bool mine = own < chunks && (free >> own & 1ULL);
-    if (free == 0 || (!steal_ && !mine)) return;
+    if (free == 0 || (!steal && !mine)) return;
     const int chunk = mine ? own : std::countr_zero(free);
     if (!loop_.compare_exchange_weak(w, w | (1ULL << chunk), std::memory_order_acq_rel,
                                      std::memory_order_acquire))
@@ -75,6 +78,35 @@ void RowThreadPool::run(int n, int chunks, ChunkFunction f) {
     f(0, 0, n);
     return;
   }
+  if (adaptive_) {
+    if (calls_++ % 256 == 0 && std::chrono::steady_clock::now() >= next_probe_) probe();
+    if (!splitting_) {  // every chunk in the caller, in order: the same chunks, so the same bits
+      for (int c = 0; c < chunks; ++c)
+        f(c, static_cast<int>(static_cast<long>(n) * c / chunks),
+          static_cast<int>(static_cast<long>(n) * (c + 1) / chunks));
+      return;
+    }
+  }
+  split(n, chunks, f, steal_);
+}
+
+void RowThreadPool::probe() {
+  int cells[2] = {0, 0};
+  auto f = [&](int c, int, int) { ++cells[c]; };
+  const ChunkFunction trivial(f);
+  // The first loops wake a sleeping worker; the timed ones are its round trips.
+  for (int k = 0; k < 32; ++k) split(2, 2, trivial, false);
+  constexpr int timed = 200;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < timed; ++k) split(2, 2, trivial, false);
+  const auto t1 = std::chrono::steady_clock::now();
+  last_hand_out_us_ = 1e6 * std::chrono::duration<double>(t1 - t0).count() / timed;
+  splitting_ = last_hand_out_us_ < hand_out_limit_us_;
+  ++probes_;
+  next_probe_ = t1 + adaptive_probe_interval;
+}
+
+void RowThreadPool::split(int n, int chunks, const ChunkFunction& f, bool steal) {
   f_ = &f;
   n_ = n;
   done_.store(0, std::memory_order_relaxed);
@@ -85,7 +117,7 @@ void RowThreadPool::run(int n, int chunks, ChunkFunction f) {
     { std::lock_guard lock(mutex_); }
     wake_.notify_all();
   }
-  take_chunks(0);
+  take_chunks(0, steal);
   for (int spin = 0; done_.load(std::memory_order_acquire) < chunks; ++spin) {
     if (spin < pause_before_yield)
       FLUTTERLAB_PAUSE();
@@ -115,7 +147,7 @@ void RowThreadPool::worker(int index) {
       since = std::chrono::steady_clock::now();
     }
     seen = run_of(loop_.load(std::memory_order_acquire));
-    take_chunks(index);
+    take_chunks(index, steal_);
   }
 }
 
@@ -129,13 +161,9 @@ int available_cores() {
 int threads_for_run(int requested, int workers, int cores) {
   cores = std::max(1, cores);
   if (requested > 0) return std::min(requested, cores);
-  // Automatic is serial for now: on the 2-core virtual machine two threads ran at 1.33-1.46x of one
-  // when its two vCPUs shared a cache and at 0.65-0.67x when they did not, which the host changes
-  // within seconds (paper mesh, steady multigrid and CT5 dual time; docs/engine.md "Threads"). The
-  // cores a pool of `workers` leaves each run, max(1, cores / workers), is what automatic will
-  // give once a split gains in both.
-  (void)workers;
-  return 1;
+  // Automatic: the cores a pool of `workers` leaves each run, on an adaptive pool (adaptive_rows),
+  // which splits only while its probe finds the cores sharing a cache.
+  return std::max(1, cores / std::max(1, workers));
 }
 
 int tasks_for_run(int requested, int workers, int cores) {

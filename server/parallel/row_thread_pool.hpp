@@ -11,10 +11,20 @@
 //  - a worker spins for a few milliseconds after a loop before it sleeps on a condition
 //    variable, so a loop costs a microsecond or two to hand out instead of the tens a wake-up takes.
 //
+// An adaptive pool (automatic threads, numerics.threads 0) uses its workers only while they pay:
+// about once a second it times a few hundred trivial loops of two chunks, the caller waiting for
+// the worker's (the round trip of a cache line between the cores, plus the scheduler's delay when
+// the other core is busy), and while that stays under adaptive_hand_out_limit_us it splits the
+// loops as above; otherwise it runs every chunk of a loop in the caller, one after the other. The
+// host of the 2-core virtual machine moves its vCPUs between a shared cache (0.05-0.3 us a loop;
+// two threads 1.33-1.46x of one) and separate caches (1.0-1.4 us; two threads 0.64-0.72x) within
+// seconds (docs/engine.md, "Threads"). Either way every chunk runs once, so the bits do not change.
+//
 // One caller at a time (the engine's run is single-threaded), and no run() from inside a chunk.
 // One pool per run: the CLI's `flutterlab run` and each job of the local worker pool make one
 // (threads_for_run below); the engine only sees it through RunControl::parallel.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -25,14 +35,21 @@
 
 namespace flutterlab::server {
 
+/// An adaptive pool's rule: split while a loop's hand-out costs less than this (microseconds),
+/// measured again after every probe_interval.
+inline constexpr double adaptive_hand_out_limit_us = 0.6;
+inline constexpr std::chrono::milliseconds adaptive_probe_interval{1000};
+
 class RowThreadPool final : public ParallelRows {
  public:
   static constexpr int max_threads = 32;
   /// threads >= 1 (below 1: 1; at most max_threads); 1 runs every loop in the caller. min_nodes_per_chunk:
   /// see ParallelRows (tests take 1, to split even the coarsest multigrid level). Without `steal`
   /// every chunk runs on its own thread (tests: so each chunk's work really is on another thread).
+  /// `adaptive`: split only while the probe above finds the hand-out under `hand_out_limit_us`.
   explicit RowThreadPool(int threads, int min_nodes_per_chunk = default_min_nodes_per_chunk,
-                         bool steal = true);
+                         bool steal = true, bool adaptive = false,
+                         double hand_out_limit_us = adaptive_hand_out_limit_us);
   ~RowThreadPool() override;
   RowThreadPool(const RowThreadPool&) = delete;
   RowThreadPool& operator=(const RowThreadPool&) = delete;
@@ -41,13 +58,30 @@ class RowThreadPool final : public ParallelRows {
   int min_nodes_per_chunk() const override { return min_nodes_; }
   void run(int n, int chunks, ChunkFunction f) override;
 
+  /// Adaptive: whether loops are split now (the last probe's verdict), the probes so far and the
+  /// last one's hand-out in microseconds. A pool that is not adaptive always splits.
+  bool splitting() const { return splitting_; }
+  long probes() const { return probes_; }
+  double last_hand_out_us() const { return last_hand_out_us_; }
+
  private:
   void worker(int index);
-  /// Claims (own chunk first, then any unclaimed) and runs chunks of the current loop.
-  void take_chunks(int own);
+  /// Claims (own chunk first, then with `steal` any unclaimed) and runs chunks of the current loop.
+  void take_chunks(int own, bool steal);
+  /// Hands the loop out to the threads and waits for every chunk (the caller steals with `steal`).
+  void split(int n, int chunks, const ChunkFunction& f, bool steal);
+  /// Times trivial loops the caller cannot finish alone and sets splitting_.
+  void probe();
 
   int threads_, min_nodes_;
   bool steal_;
+  bool adaptive_;
+  double hand_out_limit_us_;
+  // Adaptive state (the caller's alone).
+  bool splitting_ = true;
+  long calls_ = 0, probes_ = 0;
+  double last_hand_out_us_ = 0.0;
+  std::chrono::steady_clock::time_point next_probe_{};
   std::vector<std::thread> workers_;
   // The current loop: (run id << 40) | (chunks << 32) | mask of the chunks claimed. f_ and n_ are
   // written by the caller before the word names the run, and read by a thread only after it
@@ -67,9 +101,11 @@ class RowThreadPool final : public ParallelRows {
 int available_cores();
 
 /// The threads one run gets: `requested` (the case's numerics.threads) when above 0, never more
-/// than `cores` (more threads than cores only wait for each other); automatic (0) is 1 thread
-/// until more measure faster (row_thread_pool.cpp; `workers` is for then).
+/// than `cores` (more threads than cores only wait for each other); automatic (0) the cores a pool
+/// of `workers` leaves each run, max(1, cores / workers), on an adaptive pool (adaptive_rows).
 int threads_for_run(int requested, int workers, int cores = available_cores());
+/// Whether the pool of a run that asked for `requested` threads is adaptive: automatic (0) is.
+inline bool adaptive_rows(int requested) { return requested <= 0; }
 
 /// The threads one run gets for its independent whole runs (RunControl::tasks: the reduced-order
 /// identification's pulse runs), which do pay on two cores: `requested` when above 0 (at most

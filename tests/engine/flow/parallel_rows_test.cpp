@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "engine/flow/euler_solver.hpp"
@@ -259,14 +260,69 @@ TEST(ParallelRows, MovingFacesAreBitIdenticalOnAnySplit) {
 }
 
 TEST(ParallelRows, ThreadsForARun) {
-  EXPECT_EQ(server::threads_for_run(0, 1, 2), 1);  // automatic: serial (2 threads measured slower here)
+  // Automatic: the cores the workers leave the run, on an adaptive pool.
+  EXPECT_EQ(server::threads_for_run(0, 1, 2), 2);
   EXPECT_EQ(server::threads_for_run(0, 2, 2), 1);
-  EXPECT_EQ(server::threads_for_run(0, 3, 8), 1);
+  EXPECT_EQ(server::threads_for_run(0, 3, 8), 2);
   EXPECT_EQ(server::threads_for_run(0, 16, 8), 1);
+  EXPECT_TRUE(server::adaptive_rows(0));
   EXPECT_EQ(server::threads_for_run(1, 1, 8), 1);   // serial asked
   EXPECT_EQ(server::threads_for_run(4, 4, 8), 4);   // asked: whatever the workers
   EXPECT_EQ(server::threads_for_run(64, 1, 8), 8);  // never more than the cores
+  EXPECT_FALSE(server::adaptive_rows(1));
+  EXPECT_FALSE(server::adaptive_rows(2));
   EXPECT_GE(server::available_cores(), 1);
+}
+
+// An adaptive pool splits while its probe finds the hand-out under the limit, and otherwise runs
+// every chunk in the caller, each once, in order. The limits here force the verdict: no round
+// trip takes 10^9 us, and none takes less than 0.
+std::vector<std::thread::id> chunk_threads(server::RowThreadPool& pool, int n, int chunks,
+                                           std::vector<int>& owner) {
+  std::vector<std::thread::id> ran(static_cast<std::size_t>(chunks));
+  owner.assign(static_cast<std::size_t>(n), -1);
+  auto mark = [&](int chunk, int b, int e) {
+    ran[static_cast<std::size_t>(chunk)] = std::this_thread::get_id();
+    for (int i = b; i < e; ++i) owner[static_cast<std::size_t>(i)] = chunk;
+  };
+  pool.run(n, chunks, ChunkFunction(mark));
+  return ran;
+}
+
+TEST(ParallelRows, AnAdaptivePoolSplitsOnlyWhileItsProbeFindsTheHandOutCheap) {
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<int> owner;
+  server::RowThreadPool cheap(2, 1, false, true, 1e9);
+  for (int k = 0; k < 3; ++k) {
+    const std::vector<std::thread::id> ran = chunk_threads(cheap, 17, 2, owner);
+    EXPECT_EQ(ran[0], caller);
+    EXPECT_NE(ran[1], caller);  // the worker's (the pool does not steal)
+  }
+  EXPECT_TRUE(cheap.splitting());
+  EXPECT_EQ(cheap.probes(), 1);  // at the first loop, then once a second
+  EXPECT_GT(cheap.last_hand_out_us(), 0.0);
+
+  server::RowThreadPool dear(2, 1, false, true, 0.0);
+  for (int k = 0; k < 3; ++k) {
+    const std::vector<std::thread::id> ran = chunk_threads(dear, 17, 2, owner);
+    EXPECT_EQ(ran[0], caller);
+    EXPECT_EQ(ran[1], caller);
+    for (int i = 0; i < 17; ++i) EXPECT_EQ(owner[static_cast<std::size_t>(i)], i < 8 ? 0 : 1) << i;
+  }
+  EXPECT_FALSE(dear.splitting());
+  EXPECT_EQ(dear.probes(), 1);
+
+  server::RowThreadPool fixed(2, 1, false);  // not adaptive: always splits, never probes
+  EXPECT_NE(chunk_threads(fixed, 17, 2, owner)[1], caller);
+  EXPECT_EQ(fixed.probes(), 0);
+}
+
+TEST(ParallelRows, AnAdaptivePoolGivesTheSerialBitsEitherWay) {
+  for (double limit : {1e9, 0.0}) {
+    server::RowThreadPool pool(2, 1, true, true, limit);
+    expect_same_bits(dual_time_steps(3, nullptr), dual_time_steps(3, &pool), "dual time, multigrid, adaptive",
+                     2);
+  }
 }
 
 }  // namespace
