@@ -31,13 +31,12 @@ constexpr int chunks_of(std::uint64_t w) { return static_cast<int>((w >> 32) & 0
 constexpr std::uint64_t claimed_of(std::uint64_t w) { return w & 0xffffffffULL; }
 }  // namespace
 
-RowThreadPool::RowThreadPool(int threads, int min_nodes_per_chunk, bool steal, bool adaptive,
-                             double hand_out_limit_us)
+RowThreadPool::RowThreadPool(int threads, int min_nodes_per_chunk, bool steal, AdaptiveSplit adaptive)
     : threads_(std::clamp(threads, 1, max_threads)),
       min_nodes_(std::max(1, min_nodes_per_chunk)),
       steal_(steal),
-      adaptive_(adaptive && threads_ > 1),
-      hand_out_limit_us_(hand_out_limit_us) {
+      adaptive_(adaptive) {
+  adaptive_.on = adaptive_.on && threads_ > 1;
   for (int k = 1; k < threads_; ++k) workers_.emplace_back([this, k] { worker(k); });
 }
 
@@ -78,7 +77,7 @@ void RowThreadPool::run(int n, int chunks, ChunkFunction f) {
     f(0, 0, n);
     return;
   }
-  if (adaptive_) {
+  if (adaptive_.on) {
     if (calls_++ % 256 == 0 && std::chrono::steady_clock::now() >= next_probe_) probe();
     if (!splitting_) {  // every chunk in the caller, in order: the same chunks, so the same bits
       for (int c = 0; c < chunks; ++c)
@@ -94,14 +93,22 @@ void RowThreadPool::probe() {
   int cells[2] = {0, 0};
   auto f = [&](int c, int, int) { ++cells[c]; };
   const ChunkFunction trivial(f);
-  // The first loops wake a sleeping worker; the timed ones are its round trips.
-  for (int k = 0; k < 32; ++k) split(2, 2, trivial, false);
+  // The first loops wake a sleeping worker; the timed ones are its round trips. A worker the
+  // scheduler keeps off its core (another process on it) would make each loop last a time slice:
+  // the probe stops after `budget`, and the verdict is then not to split.
+  using Clock = std::chrono::steady_clock;
+  const auto budget = adaptive_.probe_budget;
+  const auto start = Clock::now();
+  for (int k = 0; k < 32 && Clock::now() - start < budget; ++k) split(2, 2, trivial, false);
   constexpr int timed = 200;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < timed; ++k) split(2, 2, trivial, false);
-  const auto t1 = std::chrono::steady_clock::now();
-  last_hand_out_us_ = 1e6 * std::chrono::duration<double>(t1 - t0).count() / timed;
-  splitting_ = last_hand_out_us_ < hand_out_limit_us_;
+  const auto t0 = Clock::now();
+  int done = 0;
+  for (; done < timed && Clock::now() - start < budget; ++done) split(2, 2, trivial, false);
+  const auto t1 = Clock::now();
+  last_hand_out_us_ = done == timed
+                          ? 1e6 * std::chrono::duration<double>(t1 - t0).count() / timed
+                          : 1e6 * std::chrono::duration<double>(t1 - start).count() / std::max(1, done);
+  splitting_ = done == timed && last_hand_out_us_ < adaptive_.hand_out_limit_us;
   ++probes_;
   next_probe_ = t1 + adaptive_probe_interval;
 }

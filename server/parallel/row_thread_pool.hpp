@@ -14,7 +14,7 @@
 // An adaptive pool (automatic threads, numerics.threads 0) uses its workers only while they pay:
 // about once a second it times a few hundred trivial loops of two chunks, the caller waiting for
 // the worker's (the round trip of a cache line between the cores, plus the scheduler's delay when
-// the other core is busy), and while that stays under adaptive_hand_out_limit_us it splits the
+// the other core is busy), and while that stays under AdaptiveSplit::hand_out_limit_us it splits the
 // loops as above; otherwise it runs every chunk of a loop in the caller, one after the other. The
 // host of the 2-core virtual machine moves its vCPUs between a shared cache (0.05-0.3 us a loop;
 // two threads 1.33-1.46x of one) and separate caches (1.0-1.4 us; two threads 0.64-0.72x) within
@@ -35,9 +35,14 @@
 
 namespace flutterlab::server {
 
-/// An adaptive pool's rule: split while a loop's hand-out costs less than this (microseconds),
-/// measured again after every probe_interval.
-inline constexpr double adaptive_hand_out_limit_us = 0.6;
+/// An adaptive pool's rule: split while a loop's hand-out costs less than `hand_out_limit_us`,
+/// measured again every probe_interval by a probe that gives up (and does not split) after
+/// `probe_budget`.
+struct AdaptiveSplit {
+  bool on = false;
+  double hand_out_limit_us = 0.6;
+  std::chrono::microseconds probe_budget{3000};
+};
 inline constexpr std::chrono::milliseconds adaptive_probe_interval{1000};
 
 class RowThreadPool final : public ParallelRows {
@@ -46,10 +51,9 @@ class RowThreadPool final : public ParallelRows {
   /// threads >= 1 (below 1: 1; at most max_threads); 1 runs every loop in the caller. min_nodes_per_chunk:
   /// see ParallelRows (tests take 1, to split even the coarsest multigrid level). Without `steal`
   /// every chunk runs on its own thread (tests: so each chunk's work really is on another thread).
-  /// `adaptive`: split only while the probe above finds the hand-out under `hand_out_limit_us`.
+  /// `adaptive.on`: split only while the probe above finds the hand-out cheap.
   explicit RowThreadPool(int threads, int min_nodes_per_chunk = default_min_nodes_per_chunk,
-                         bool steal = true, bool adaptive = false,
-                         double hand_out_limit_us = adaptive_hand_out_limit_us);
+                         bool steal = true, AdaptiveSplit adaptive = {});
   ~RowThreadPool() override;
   RowThreadPool(const RowThreadPool&) = delete;
   RowThreadPool& operator=(const RowThreadPool&) = delete;
@@ -75,8 +79,7 @@ class RowThreadPool final : public ParallelRows {
 
   int threads_, min_nodes_;
   bool steal_;
-  bool adaptive_;
-  double hand_out_limit_us_;
+  AdaptiveSplit adaptive_;
   // Adaptive state (the caller's alone).
   bool splitting_ = true;
   long calls_ = 0, probes_ = 0;
@@ -104,8 +107,12 @@ int available_cores();
 /// than `cores` (more threads than cores only wait for each other); automatic (0) the cores a pool
 /// of `workers` leaves each run, max(1, cores / workers), on an adaptive pool (adaptive_rows).
 int threads_for_run(int requested, int workers, int cores = available_cores());
-/// Whether the pool of a run that asked for `requested` threads is adaptive: automatic (0) is.
-inline bool adaptive_rows(int requested) { return requested <= 0; }
+/// The adaptive rule of the pool of a run that asked for `requested` threads: on for automatic (0).
+inline AdaptiveSplit adaptive_rows(int requested) {
+  AdaptiveSplit a;
+  a.on = requested <= 0;
+  return a;
+}
 
 /// The threads one run gets for its independent whole runs (RunControl::tasks: the reduced-order
 /// identification's pulse runs), which do pay on two cores: `requested` when above 0 (at most

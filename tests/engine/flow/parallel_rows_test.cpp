@@ -265,18 +265,28 @@ TEST(ParallelRows, ThreadsForARun) {
   EXPECT_EQ(server::threads_for_run(0, 2, 2), 1);
   EXPECT_EQ(server::threads_for_run(0, 3, 8), 2);
   EXPECT_EQ(server::threads_for_run(0, 16, 8), 1);
-  EXPECT_TRUE(server::adaptive_rows(0));
+  EXPECT_TRUE(server::adaptive_rows(0).on);
+  EXPECT_EQ(server::adaptive_rows(0).hand_out_limit_us, 0.6);
   EXPECT_EQ(server::threads_for_run(1, 1, 8), 1);   // serial asked
   EXPECT_EQ(server::threads_for_run(4, 4, 8), 4);   // asked: whatever the workers
   EXPECT_EQ(server::threads_for_run(64, 1, 8), 8);  // never more than the cores
-  EXPECT_FALSE(server::adaptive_rows(1));
-  EXPECT_FALSE(server::adaptive_rows(2));
+  EXPECT_FALSE(server::adaptive_rows(1).on);
+  EXPECT_FALSE(server::adaptive_rows(2).on);
   EXPECT_GE(server::available_cores(), 1);
 }
 
 // An adaptive pool splits while its probe finds the hand-out under the limit, and otherwise runs
 // every chunk in the caller, each once, in order. The limits here force the verdict: no round
-// trip takes 10^9 us, and none takes less than 0.
+// trip takes 10^9 us (the probe given 10 s, so that a loaded machine cannot end it early), and
+// none takes less than 0.
+server::AdaptiveSplit forced(double limit_us) {
+  server::AdaptiveSplit a;
+  a.on = true;
+  a.hand_out_limit_us = limit_us;
+  a.probe_budget = std::chrono::seconds(10);
+  return a;
+}
+
 std::vector<std::thread::id> chunk_threads(server::RowThreadPool& pool, int n, int chunks,
                                            std::vector<int>& owner) {
   std::vector<std::thread::id> ran(static_cast<std::size_t>(chunks));
@@ -292,7 +302,7 @@ std::vector<std::thread::id> chunk_threads(server::RowThreadPool& pool, int n, i
 TEST(ParallelRows, AnAdaptivePoolSplitsOnlyWhileItsProbeFindsTheHandOutCheap) {
   const std::thread::id caller = std::this_thread::get_id();
   std::vector<int> owner;
-  server::RowThreadPool cheap(2, 1, false, true, 1e9);
+  server::RowThreadPool cheap(2, 1, false, forced(1e9));
   for (int k = 0; k < 3; ++k) {
     const std::vector<std::thread::id> ran = chunk_threads(cheap, 17, 2, owner);
     EXPECT_EQ(ran[0], caller);
@@ -302,7 +312,7 @@ TEST(ParallelRows, AnAdaptivePoolSplitsOnlyWhileItsProbeFindsTheHandOutCheap) {
   EXPECT_EQ(cheap.probes(), 1);  // at the first loop, then once a second
   EXPECT_GT(cheap.last_hand_out_us(), 0.0);
 
-  server::RowThreadPool dear(2, 1, false, true, 0.0);
+  server::RowThreadPool dear(2, 1, false, forced(0.0));
   for (int k = 0; k < 3; ++k) {
     const std::vector<std::thread::id> ran = chunk_threads(dear, 17, 2, owner);
     EXPECT_EQ(ran[0], caller);
@@ -312,6 +322,14 @@ TEST(ParallelRows, AnAdaptivePoolSplitsOnlyWhileItsProbeFindsTheHandOutCheap) {
   EXPECT_FALSE(dear.splitting());
   EXPECT_EQ(dear.probes(), 1);
 
+  // A probe that runs out of its budget (a worker kept off its core) does not split, however
+  // cheap the loops it did time.
+  server::AdaptiveSplit no_time = forced(1e9);
+  no_time.probe_budget = std::chrono::microseconds(0);
+  server::RowThreadPool starved(2, 1, false, no_time);
+  EXPECT_EQ(chunk_threads(starved, 17, 2, owner)[1], caller);
+  EXPECT_FALSE(starved.splitting());
+
   server::RowThreadPool fixed(2, 1, false);  // not adaptive: always splits, never probes
   EXPECT_NE(chunk_threads(fixed, 17, 2, owner)[1], caller);
   EXPECT_EQ(fixed.probes(), 0);
@@ -319,7 +337,7 @@ TEST(ParallelRows, AnAdaptivePoolSplitsOnlyWhileItsProbeFindsTheHandOutCheap) {
 
 TEST(ParallelRows, AnAdaptivePoolGivesTheSerialBitsEitherWay) {
   for (double limit : {1e9, 0.0}) {
-    server::RowThreadPool pool(2, 1, true, true, limit);
+    server::RowThreadPool pool(2, 1, true, forced(limit));
     expect_same_bits(dual_time_steps(3, nullptr), dual_time_steps(3, &pool), "dual time, multigrid, adaptive",
                      2);
   }
