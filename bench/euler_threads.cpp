@@ -7,9 +7,9 @@
 // The machine is shared: each report gives the load average, the two-core capacity of the
 // moment (two threads' work against one's; 2.0 = a free second core) and the pool's hand-out
 // cost and the cost of reading a block the other core wrote (which say whether the two cores share
-// a cache), and --capacity prints only the capacity
+// a cache); --capacity prints only the capacity, --regime only those two costs
 // (to wait for a quiet moment).
-// Usage: bench_euler_threads [--runs N] [--threads T] [--min-nodes K] [--capacity]
+// Usage: bench_euler_threads [--runs N] [--threads T] [--min-nodes K] [--capacity | --regime]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -228,6 +228,12 @@ int main(int argc, char** argv) {
       min_nodes = std::max(1, std::atoi(argv[++k]));
     else if (std::strcmp(argv[k], "--capacity") == 0) {  // only the two-core capacity of the moment
       std::printf("%.2f\n", two_core_capacity());
+      return 0;
+    } else if (std::strcmp(argv[k], "--regime") == 0) {  // only the hand-out and remote-read costs
+      server::RowThreadPool pool(2, 1, false);           // each chunk on its own thread: a real round trip
+      const RemoteRead remote = remote_read_cost();
+      std::printf("hand-out %.2f us a loop; 8 KB of the other core's %.2f us\n", hand_out_us(pool),
+                  remote.block_us);
       return 0;
     }
   server::RowThreadPool pool(threads, min_nodes);
