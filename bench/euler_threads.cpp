@@ -151,7 +151,8 @@ double hand_out_us(ParallelRows& pool) {
 // the same rounds with the caller summing a block of its own. The residual's chunks read a few such
 // blocks of the rows beside theirs at every pass (docs/engine.md, "Threads").
 struct RemoteRead {
-  double block_us = 0.0, line_ns = 0.0;
+  double block_us = 0.0;
+  double line_ns() const { return 1e3 * block_us / (8192.0 / 64.0); }
 };
 RemoteRead remote_read_cost() {
   server::RowThreadPool pool(2, 1, false);
@@ -182,7 +183,6 @@ RemoteRead remote_read_cost() {
   for (int r = 0; r < 5; ++r) extra.push_back(rounds(true) - rounds(false));
   RemoteRead out;
   out.block_us = std::max(0.0, median(extra));
-  out.line_ns = 1e3 * out.block_us / (8192.0 / 64.0);
   if (sink < 0.0) std::printf("%g", sink);  // keeps the sums
   return out;
 }
@@ -199,8 +199,7 @@ class TimingRows final : public ParallelRows {
     double longest = 0.0;
     for (int c = 0; c < chunks; ++c) {
       const auto t0 = Clock::now();
-      f(c, static_cast<int>(static_cast<long>(n) * c / chunks),
-        static_cast<int>(static_cast<long>(n) * (c + 1) / chunks));
+      f(c, chunk_begin(n, c, chunks), chunk_begin(n, c + 1, chunks));
       const double t = std::chrono::duration<double>(Clock::now() - t0).count();
       in_loops += t;
       longest = std::max(longest, t);
@@ -230,10 +229,15 @@ int main(int argc, char** argv) {
       std::printf("%.2f\n", two_core_capacity());
       return 0;
     } else if (std::strcmp(argv[k], "--regime") == 0) {  // only the hand-out and remote-read costs
-      server::RowThreadPool pool(2, 1, false);           // each chunk on its own thread: a real round trip
+      // The hand-out as automatic threads see it: the adaptive pool's own probe at its first loop.
+      server::AdaptiveSplit rule;
+      rule.on = true;
+      server::RowThreadPool adaptive(2, 1, true, rule);
+      auto nothing = [](int, int, int) {};
+      adaptive.run(2, 2, ChunkFunction(nothing));
       const RemoteRead remote = remote_read_cost();
-      std::printf("hand-out %.2f us a loop; 8 KB of the other core's %.2f us\n", hand_out_us(pool),
-                  remote.block_us);
+      std::printf("hand-out %.2f us a loop (automatic threads split: %s); 8 KB of the other core's %.2f us\n",
+                  adaptive.last_hand_out_us(), adaptive.splitting() ? "yes" : "no", remote.block_us);
       return 0;
     }
   server::RowThreadPool pool(threads, min_nodes);
@@ -242,7 +246,7 @@ int main(int argc, char** argv) {
       "cores available %d; load average before: %s; two-core capacity %.2f; hand-out %.2f us a loop; "
       "a block of 8 KB the other core wrote %.2f us to read (%.0f ns a line)\n",
       server::available_cores(), load_average().c_str(), two_core_capacity(), hand_out_us(pool),
-      remote.block_us, remote.line_ns);
+      remote.block_us, remote.line_ns());
   const Ct5 ct5;
   struct Case {
     const char* name;

@@ -42,6 +42,11 @@ class ParallelRows {
   virtual void run(int n, int chunks, ChunkFunction f) = 0;
 };
 
+/// Where chunk c of [0, n) in `chunks` begins: n c / chunks (chunk c ends where c + 1 begins).
+inline int chunk_begin(int n, int chunk, int chunks) {
+  return static_cast<int>(static_cast<long>(n) * chunk / chunks);
+}
+
 /// One chunk, in the caller.
 class SerialRows final : public ParallelRows {
  public:

@@ -60,9 +60,9 @@ void RowThreadPool::take_chunks(int own, bool steal) {
     if (!loop_.compare_exchange_weak(w, w | (1ULL << chunk), std::memory_order_acq_rel,
                                      std::memory_order_acquire))
       continue;
-    const long n = n_;
+    const int n = n_;
     try {
-      (*f_)(chunk, static_cast<int>(n * chunk / chunks), static_cast<int>(n * (chunk + 1) / chunks));
+      (*f_)(chunk, chunk_begin(n, chunk, chunks), chunk_begin(n, chunk + 1, chunks));
     } catch (...) {
       std::terminate();  // ParallelRows::run: f must not throw
     }
@@ -80,9 +80,7 @@ void RowThreadPool::run(int n, int chunks, ChunkFunction f) {
   if (adaptive_.on) {
     if (calls_++ % 256 == 0 && std::chrono::steady_clock::now() >= next_probe_) probe();
     if (!splitting_) {  // every chunk in the caller, in order: the same chunks, so the same bits
-      for (int c = 0; c < chunks; ++c)
-        f(c, static_cast<int>(static_cast<long>(n) * c / chunks),
-          static_cast<int>(static_cast<long>(n) * (c + 1) / chunks));
+      for (int c = 0; c < chunks; ++c) f(c, chunk_begin(n, c, chunks), chunk_begin(n, c + 1, chunks));
       return;
     }
   }

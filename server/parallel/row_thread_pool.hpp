@@ -17,7 +17,7 @@
 // the other core is busy), and while that stays under AdaptiveSplit::hand_out_limit_us it splits the
 // loops as above; otherwise it runs every chunk of a loop in the caller, one after the other. The
 // host of the 2-core virtual machine moves its vCPUs between a shared cache (0.05-0.3 us a loop;
-// two threads 1.33-1.46x of one) and separate caches (1.0-1.4 us; two threads 0.64-0.72x) within
+// two threads 1.33-1.46x of one) and separate caches (1.0-1.9 us; two threads 0.64-0.72x) within
 // seconds (docs/engine.md, "Threads"). Either way every chunk runs once, so the bits do not change.
 //
 // One caller at a time (the engine's run is single-threaded), and no run() from inside a chunk.
