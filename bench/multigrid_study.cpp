@@ -3,26 +3,110 @@
 // the loads, so the choices of multigrid_options.hpp can be compared on one case.
 // Usage: bench_multigrid_study [--mesh coarse|paper|fine|NIxNJ] [--mach M] [--alpha DEG]
 //          [--levels L] [--cycle v|w] [--cfl C] [--cfl-coarse C] [--k2-coarse K] [--correction E]
-//          [--orders N] [--max N] [--farfield R] [--history]
+//          [--orders N] [--max N] [--farfield R] [--history] [--trace] [--nested]
 //          [--ct5 STEPS [--cycles N] [--inner-drop D] [--inner-max N] [--dual-levels L] [--extrapolate]]
 // --ct5: then AGARD CT5 in dual time, STEPS per cycle; --dual-levels: the levels of its cycles
 // (MultigridOptions::dual_time_levels, 0: --levels); --extrapolate: each step from 2 U_n - U_n-1.
+// --trace: the cycles stepped one at a time at the full Courant number from the first (no ramp, no
+// restart), each printing where the density changed most (docs/engine.md, "Meshes of 512 nodes
+// around or more"); it stops at the first NaN. --nested: the start is the solution of the mesh
+// with half the nodes each way (itself started so, down to 256 around), solved to 3 orders with
+// the defaults and interpolated bilinearly in index space.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "engine/flow/euler_solver.hpp"
 
 using namespace flutterlab;
 
+namespace {
+
+// U of mesh `from` (ni_f x nj_f) at the nodes of a ni_t x nj_t mesh of the same family, bilinear in
+// index space (periodic around).
+std::vector<flow::Conserved> interpolated(const std::vector<flow::Conserved>& from, int ni_f, int nj_f,
+                                          int ni_t, int nj_t) {
+  std::vector<flow::Conserved> to(static_cast<std::size_t>(ni_t) * nj_t);
+  for (int j = 0; j < nj_t; ++j)
+    for (int i = 0; i < ni_t; ++i) {
+      const double x = static_cast<double>(i) * ni_f / ni_t,
+                   y = static_cast<double>(j) * (nj_f - 1) / (nj_t - 1);
+      const int i0 = static_cast<int>(x), j0 = std::min(static_cast<int>(y), nj_f - 2), i1 = (i0 + 1) % ni_f;
+      const double fx = x - i0, fy = y - j0;
+      auto at = [&](int a, int b, int q) { return from[static_cast<std::size_t>(b) * ni_f + a][q]; };
+      for (int q = 0; q < 4; ++q)
+        to[static_cast<std::size_t>(j) * ni_t + i][q] =
+            (1 - fy) * ((1 - fx) * at(i0, j0, q) + fx * at(i1, j0, q)) +
+            fy * ((1 - fx) * at(i0, j0 + 1, q) + fx * at(i1, j0 + 1, q));
+    }
+  return to;
+}
+
+// The flow of mesh m / 2 (each way), solved to 3 orders with the default cycle (and itself started
+// from m / 4 while that has 256 or more nodes around), on m's nodes.
+std::vector<flow::Conserved> nested_start(const geometry::Airfoil& airfoil, const mesh::OMeshOptions& m,
+                                          flow::SolverOptions o) {
+  mesh::OMeshOptions half = m;
+  half.ni = m.ni / 2;
+  half.nj = m.nj / 2;
+  o.multigrid = flow::MultigridOptions{};
+  o.multigrid.levels = 4;  // the cases' default (numerics.multigrid_levels)
+  flow::EulerSolver c(airfoil, half, o);
+  if (half.ni / 2 >= 256) c.state() = nested_start(airfoil, half, o);
+  flow::SteadyControls sc;
+  sc.residual_drop_orders = 3.0;
+  sc.max_iterations = 3000;
+  sc.report_every = 1 << 30;
+  const flow::SteadyResult r = c.solve_steady(sc, {});
+  std::printf("start: %dx%d, %d cycles, drop %.2f, cl %.6f\n", half.ni, half.nj, r.iterations,
+              r.residual_drop_orders, c.loads().cl);
+  return interpolated(c.state(), half.ni, half.nj, m.ni, m.nj);
+}
+
+// Cycles one at a time from the solver's state at its full Courant number, each printed with where
+// the density changed most; 0 when every cycle stayed finite.
+int trace_cycles(flow::EulerSolver& s, int max_cycles) {
+  flow::SteadyControls c;
+  c.residual_drop_orders = 100.0;
+  c.max_iterations = 1;
+  c.cfl_ramp_iterations = 1;  // the first cycle at min(cfl, cfl_start): the full Courant number
+  c.cfl_start = 1e9;
+  c.report_every = 1 << 30;
+  std::vector<flow::Conserved> previous = s.state();
+  const double first = s.solve_steady(c, {}).history.front().second;
+  const int ni = s.mesh().ni();
+  for (int it = 1; it <= max_cycles; ++it) {
+    const double rms = it == 1 ? first : s.steady_iteration();
+    const std::vector<flow::Conserved>& U = s.state();
+    double largest = 0.0;
+    std::size_t at = 0;
+    bool finite = std::isfinite(rms);
+    for (std::size_t n = 0; n < U.size(); ++n) {
+      finite = finite && std::isfinite(U[n][0]);
+      const double d = std::abs(U[n][0] - previous[n][0]);
+      if (d > largest) largest = d, at = n;
+    }
+    const Vec2& x = s.positions()[at];
+    std::printf(
+        "cycle %d rms %.3e largest density change %.3e at i %zu j %zu (x %.4f y %.4f), density %.4f\n", it,
+        rms, largest, at % ni, at / ni, x[0], x[1], U[at][0]);
+    if (!finite) return 1;
+    previous = U;
+  }
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::string mesh_name = "paper";
   double mach = 0.8, alpha = 1.25, orders = 6.0, farfield = 0.0;
   int max_cycles = 3000;
-  bool history = false;
+  bool history = false, trace = false, nested = false;
   int ramp = 0, ct5_steps = 0;
   double ct5_cycles = 1.0;
   flow::InnerIterations inner{30, 0.0};
@@ -60,6 +144,10 @@ int main(int argc, char** argv) {
       farfield = std::atof(next());
     else if (a == "--history")
       history = true;
+    else if (a == "--trace")
+      trace = true;
+    else if (a == "--nested")
+      nested = true;
     else if (a == "--ct5")
       ct5_steps = std::atoi(next());
     else if (a == "--inner-drop")
@@ -98,6 +186,8 @@ int main(int argc, char** argv) {
   o.freestream = {mach, alpha * deg_to_rad};
   const geometry::Airfoil airfoil = geometry::Airfoil::from_name("NACA0012");
   flow::EulerSolver s(airfoil, m, o);
+  if (nested) s.state() = nested_start(airfoil, m, o);
+  if (trace) return trace_cycles(s, max_cycles);
   flow::SteadyControls c;
   c.residual_drop_orders = orders;
   c.max_iterations = max_cycles;
