@@ -1722,6 +1722,19 @@ components:
               maximum: 200
               default: 25
               x-unit: chords
+            trailing_edge_fan_chords:
+              description: "Arc length from the trailing edge over which the mesh lines turn from the surface normal towards
+                the trailing edge's bisector, filling the fan behind a sharp trailing edge with lines; the LE
+                / TE spacing then halves with each doubling of mesh.ni, so the mesh refines there. 0: the
+                lines leave along the surface normal and the fan is two cells wide on every mesh, which biases
+                transonic lift high (NACA 0012 M 0.80: +3 % on the paper mesh; docs/engine.md, Grid
+                convergence). 0.05 is the value measured; from 256 points around the multigrid stalls on such
+                a mesh, so take numerics.multigrid_levels 1 there. Unit: chords."
+              type: number
+              minimum: 0
+              maximum: 0.5
+              default: 0
+              x-unit: chords
         flow:
           type: object
           additionalProperties: false

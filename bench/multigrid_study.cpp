@@ -3,10 +3,11 @@
 // the loads, so the choices of multigrid_options.hpp can be compared on one case.
 // Usage: bench_multigrid_study [--mesh coarse|paper|fine|NIxNJ] [--mach M] [--alpha DEG]
 //          [--levels L] [--cycle v|w] [--cfl C] [--cfl-coarse C] [--k2-coarse K] [--correction E]
-//          [--orders N] [--max N] [--farfield R] [--history] [--trace] [--nested]
+//          [--orders N] [--max N] [--farfield R] [--te-fan L] [--k4 K] [--history] [--trace] [--nested]
 //          [--ct5 STEPS [--cycles N] [--inner-drop D] [--inner-max N] [--dual-levels L] [--extrapolate]]
 // --ct5: then AGARD CT5 in dual time, STEPS per cycle; --dual-levels: the levels of its cycles
 // (MultigridOptions::dual_time_levels, 0: --levels); --extrapolate: each step from 2 U_n - U_n-1.
+// --te-fan: mesh.trailing_edge_fan_chords (OMeshOptions::trailing_edge_fan_chords).
 // --trace: the cycles stepped one at a time at the full Courant number from the first (no ramp, no
 // restart), each printing where the density changed most (docs/engine.md, "Meshes of 512 nodes
 // around or more"); it stops at the first NaN. --nested: the start is the solution of the mesh
@@ -104,7 +105,7 @@ int trace_cycles(flow::EulerSolver& s, int max_cycles) {
 
 int main(int argc, char** argv) {
   std::string mesh_name = "paper";
-  double mach = 0.8, alpha = 1.25, orders = 6.0, farfield = 0.0;
+  double mach = 0.8, alpha = 1.25, orders = 6.0, farfield = 0.0, te_fan = 0.0;
   int max_cycles = 3000;
   bool history = false, trace = false, nested = false;
   int ramp = 0, ct5_steps = 0;
@@ -142,6 +143,10 @@ int main(int argc, char** argv) {
       max_cycles = std::atoi(next());
     else if (a == "--farfield")
       farfield = std::atof(next());
+    else if (a == "--te-fan")
+      te_fan = std::atof(next());
+    else if (a == "--k4")
+      o.k4 = std::atof(next());
     else if (a == "--history")
       history = true;
     else if (a == "--trace")
@@ -179,6 +184,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (farfield > 0.0) m.farfield_chords = farfield;
+  m.trailing_edge_fan_chords = te_fan;
   if (ct5_steps > 0) {
     mach = 0.755;
     alpha = 0.0;

@@ -35,10 +35,11 @@ struct AirfoilSpec {
 };
 
 struct MeshSpec {
-  std::string preset = "paper";   // coarse (64 x 16), paper (128 x 32), fine (256 x 64)
-  int ni = 0;                     // points around; 0 = from the preset
-  int nj = 0;                     // rings out to the far field; 0 = from the preset
-  double farfield_chords = 25.0;  // radius of the far-field boundary, chords
+  std::string preset = "paper";           // coarse (64 x 16), paper (128 x 32), fine (256 x 64)
+  int ni = 0;                             // points around; 0 = from the preset
+  int nj = 0;                             // rings out to the far field; 0 = from the preset
+  double farfield_chords = 25.0;          // radius of the far-field boundary, chords
+  double trailing_edge_fan_chords = 0.0;  // mesh lines fanned out behind the trailing edge (o_mesh.hpp)
 };
 
 struct FlowSpec {

@@ -183,6 +183,16 @@ std::vector<FieldSpec> make_case_fields() {
                      "Rings from the airfoil to the far field; 0 takes the preset's value."));
   f.push_back(number("mesh.farfield_chords", &Case::mesh, &MeshSpec::farfield_chords, "chords",
                      between(2, 200), "Radius of the far-field boundary."));
+  f.push_back(number("mesh.trailing_edge_fan_chords", &Case::mesh, &MeshSpec::trailing_edge_fan_chords,
+                     "chords", between(0, 0.5),
+                     "Arc length from the trailing edge over which the mesh lines turn from the surface "
+                     "normal towards the trailing edge's bisector, filling the fan behind a sharp "
+                     "trailing edge with lines; the LE / TE spacing then halves with each doubling of "
+                     "mesh.ni, so the mesh refines there. 0: the lines leave along the surface normal "
+                     "and the fan is two cells wide on every mesh, which biases transonic lift high "
+                     "(NACA 0012 M 0.80: +3 % on the paper mesh; docs/engine.md, Grid convergence). "
+                     "0.05 is the value measured; from 256 points around the multigrid stalls on such "
+                     "a mesh, so take numerics.multigrid_levels 1 there."));
   f.push_back(
       number("flow.mach", &Case::flow, &FlowSpec::mach, "", above_to(0.0, 0.95), "Freestream Mach number."));
   f.push_back(number("flow.alpha_deg", &Case::flow, &FlowSpec::alpha_deg, "deg", between(-20, 20),

@@ -9,6 +9,7 @@ mesh::OMeshOptions with_overrides(mesh::OMeshOptions o, const MeshSpec& m) {
   if (m.ni > 0) o.ni = m.ni;
   if (m.nj > 0) o.nj = m.nj;
   o.farfield_chords = m.farfield_chords;
+  o.trailing_edge_fan_chords = m.trailing_edge_fan_chords;
   return o;
 }
 long long node_count(const mesh::OMeshOptions& o) { return static_cast<long long>(o.ni) * o.nj; }

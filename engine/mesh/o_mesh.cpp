@@ -53,7 +53,9 @@ std::vector<double> surface_angles(const OMeshOptions& o) {
     // Near the TE the cosine law's spacing 0.5 |sin t| dt shrinks to zero: cap the density there so
     // the spacing stays above the floor (the LE keeps its spacing through y ~ sqrt(x)).
     const double dsdt = std::cos(t) > 0.0 ? 0.5 * std::abs(std::sin(t)) : 1.0;
-    double w = std::min(1.0, dsdt * (2.0 * pi / o.ni) / o.le_te_spacing_floor);
+    const double floor =
+        o.trailing_edge_fan_chords > 0.0 ? o.le_te_spacing_floor * 128.0 / o.ni : o.le_te_spacing_floor;
+    double w = std::min(1.0, dsdt * (2.0 * pi / o.ni) / floor);
     if (hinge)
       for (double th : {t_h, 2.0 * pi - t_h}) w += 1.0 * std::exp(-std::pow((t - th) / 0.10, 2));
     return w;
@@ -110,6 +112,27 @@ OMesh make_o_mesh(const geometry::Airfoil& airfoil, const OMeshOptions& o) {
   for (int i = 0; i < o.ni; ++i) {
     const Vec2 d = s[(i + 1) % o.ni] - s[(i - 1 + o.ni) % o.ni];
     nrm[i] = Vec2(-d.y(), d.x()).normalized();  // i runs clockwise: (-dy, dx) points outward
+  }
+  // 2b. The trailing edge's fan: a line leaving the surface at arc length a < L from the trailing
+  //     edge leaves at the angle a / L of the way from the bisector (the trailing edge's own
+  //     direction) to its surface normal.
+  if (o.trailing_edge_fan_chords > 0.0) {
+    const double L = o.trailing_edge_fan_chords;
+    const Vec2 bisector = nrm[0];
+    auto turned = [&](const Vec2& n, double a) {
+      const double full = std::atan2(bisector.x() * n.y() - bisector.y() * n.x(), bisector.dot(n));
+      const double angle = full * a / L, c = std::cos(angle), sn = std::sin(angle);
+      return Vec2(c * bisector.x() - sn * bisector.y(), sn * bisector.x() + c * bisector.y());
+    };
+    double lower = 0.0, upper = 0.0;  // arc lengths from the trailing edge along each surface
+    for (int k = 1; k < o.ni / 2; ++k) {
+      const int ku = o.ni - k;
+      lower += (s[k] - s[k - 1]).norm();
+      upper += (s[(ku + 1) % o.ni] - s[ku]).norm();
+      if (lower >= L && upper >= L) break;
+      if (lower < L) nrm[k] = turned(nrm[k], lower);
+      if (upper < L) nrm[ku] = turned(nrm[ku], upper);
+    }
   }
   // 3. Ray distances: geometric growth.
   const Vec2 centre(0.5, 0.0);

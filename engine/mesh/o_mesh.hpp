@@ -27,6 +27,13 @@ struct OMeshOptions {
   double farfield_chords = 25.0;        // far-field radius about midchord
   double hinge_x_over_c = 0.75;         // clustering at the hinge (<= 0 or >= 1: none)
   double le_te_spacing_floor = 0.0015;  // smallest spacing along the surface at LE / TE, chords
+  // > 0: the mesh lines leaving the surface within this arc length of the trailing edge, chords,
+  // turn from the surface normal towards the trailing edge's bisector in proportion to their
+  // distance from it, so the fan behind a sharp trailing edge is filled with lines, and the LE / TE
+  // spacing floor scales as 128 / ni: the whole family refines there (docs/engine.md, "Grid
+  // convergence"). 0: every line leaves along the surface normal, and the fan is two cells wide on
+  // every mesh.
+  double trailing_edge_fan_chords = 0.0;
 };
 
 /// Presets of docs/design.md 3.1: coarse 64 x 16, paper 128 x 32 (4,096 nodes; the paper's 4,092),

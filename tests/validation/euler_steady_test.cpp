@@ -37,6 +37,21 @@ TEST(EulerSteadyValidation, Naca0012Mach050Alpha125LiftWithinTwoPerCentAndNearly
   EXPECT_TRUE(std::isnan(number(r, "shock_x_over_c_upper")));
 }
 
+// The O-mesh's lines leave the surface along its normal, so the fan behind the sharp trailing edge
+// is two cells wide on every mesh; filled with lines (mesh.trailing_edge_fan_chords), the paper
+// mesh's transonic lift falls into the band of CFL3D's fine meshes (Vassberg & Jameson: 0.359073
+// on 256^2 cells, 0.357581 on 512^2, 0.355944 on 1024^2), which the default mesh's lies above.
+TEST(EulerSteadyValidation, Naca0012Mach080LiftWithTheTrailingEdgeFanFilledLiesAmongCfl3dsFineMeshes) {
+  simulation::Case c = simulation::find_preset("naca0012_m080_a125")->value;
+  c.numerics.residual_drop_orders = 7.0;
+  const double normal = number(runs::run_case(simulation::ValidatedCase::validate(c), {}), "cl");
+  c.mesh.trailing_edge_fan_chords = 0.05;
+  const double filled = number(runs::run_case(simulation::ValidatedCase::validate(c), {}), "cl");
+  EXPECT_GT(filled, 0.355944 * 0.99);
+  EXPECT_LT(filled, 0.359073);
+  EXPECT_GT(normal, 0.359073 * 1.02);  // the default mesh: measured 0.3679, 2.5 % above CFL3D's 256^2
+}
+
 TEST(EulerSteadyValidation, Naca0012Mach085Alpha1LiftAndWaveDrag) {
   const simulation::RunResult r = run_preset("naca0012_m085_a100");
   EXPECT_GE(number(r, "cl"), 0.30);

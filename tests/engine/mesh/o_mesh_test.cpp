@@ -45,6 +45,47 @@ TEST(OMesh, SurfacePointsLieOnTheAirfoilAndClusterAtLeadingAndTrailingEdge) {
   EXPECT_LT(ds_le, 0.3 * ds_mid);
 }
 
+// The O-mesh's lines leave the surface along its normal; at a sharp trailing edge the normals of
+// the two surfaces differ by about 164 deg (NACA 0012), so the fan between them is two cells wide
+// on every mesh unless mesh.trailing_edge_fan_chords turns the lines near the edge towards its
+// bisector. Measured: the spacing across the wake (the seam i = 0 to the line i = 1) at the ring
+// nearest x = 1.17, behind the trailing edge.
+double wake_spacing(int ni, double fan) {
+  OMeshOptions o = o_mesh_preset("paper");
+  o.ni = ni;
+  o.nj = ni / 4;
+  o.trailing_edge_fan_chords = fan;
+  const OMesh m = make_o_mesh(geometry::Airfoil::from_name("NACA0012"), o);
+  int j = 0;
+  while (j + 1 < m.nj() && m.nodes()[m.node(0, j)].x() < 1.17) ++j;
+  return (m.nodes()[m.node(1, j)] - m.nodes()[m.node(0, j)]).norm();
+}
+
+TEST(OMesh, TheTrailingEdgeFanRefinesTheWakeWithTheMeshAndTheNormalLinesDoNot) {
+  for (int ni : {128, 256}) {
+    // Along the normals the first line off the seam rises from the same surface point on every
+    // mesh (the LE / TE spacing floor): the spacing across the wake hardly shrinks (measured 8 %,
+    // the ring nearest x = 1.17 lying a little nearer the edge on the finer mesh).
+    EXPECT_GT(wake_spacing(2 * ni, 0.0) / wake_spacing(ni, 0.0), 0.85) << ni;
+    // Fanned, it halves with each doubling of the points around (2 to within 25 %).
+    EXPECT_NEAR(wake_spacing(ni, 0.05) / wake_spacing(2 * ni, 0.05), 2.0, 0.5) << ni;
+  }
+  EXPECT_LT(wake_spacing(128, 0.05), 0.1 * wake_spacing(128, 0.0));
+}
+
+TEST(OMesh, EveryCellAreaIsPositiveWithTheTrailingEdgeFan) {
+  for (const char* af : {"NACA0012", "NACA64A006", "NACA2412"})
+    for (int ni : {64, 128, 256, 512})
+      for (double fan : {0.005, 0.05, 0.2, 0.5}) {
+        OMeshOptions o = o_mesh_preset("paper");
+        o.ni = ni;
+        o.nj = ni / 4;
+        o.trailing_edge_fan_chords = fan;
+        const OMesh m = make_o_mesh(geometry::Airfoil::from_name(af), o);
+        EXPECT_GT(min_cell_area(m, m.nodes()), 0.0) << af << " " << ni << " " << fan;
+      }
+}
+
 TEST(DualMetrics, DualCellsAreClosedAndTileTheAnnulus) {
   const OMesh m = preset_mesh("NACA0012", "coarse");
   const EdgeTopology t = make_edge_topology(m);
