@@ -73,6 +73,20 @@ TEST(EulerSolver, UniformFlowStaysUniformOnAMovingDeformingMeshWithDualTimeSteps
   EXPECT_LT(max_deviation_from_freestream(s), 1e-12);
 }
 
+TEST(EulerSolver, UniformFlowStaysUniformWithTheTrailingEdgeFanFilledInDualTime) {
+  SolverOptions o = options(0.7, 2.0);
+  o.inner = InnerBoundary::farfield;
+  mesh::OMeshOptions m = mesh::o_mesh_preset("paper");
+  m.trailing_edge_fan_chords = 0.05;
+  EulerSolver s(naca0012, m, o);
+  s.set_pose(wobble(0.0));
+  const double dt = 0.5;
+  for (int step = 1; step <= 12; ++step)
+    s.step_dual_time(dt, InnerIterations{5, 0.0},
+                     [&](const SubiterationInfo& si) { return wobble(si.t_new); });
+  EXPECT_LT(max_deviation_from_freestream(s), 1e-12);
+}
+
 TEST(EulerSolver, Naca0012AtZeroIncidenceHasNoLiftAndNoMoment) {
   EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), options(0.5, 0.0));
   SteadyControls c;
