@@ -1,5 +1,6 @@
 #include "engine/mesh/o_mesh.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -53,8 +54,11 @@ std::vector<double> surface_angles(const OMeshOptions& o) {
     // Near the TE the cosine law's spacing 0.5 |sin t| dt shrinks to zero: cap the density there so
     // the spacing stays above the floor (the LE keeps its spacing through y ~ sqrt(x)).
     const double dsdt = std::cos(t) > 0.0 ? 0.5 * std::abs(std::sin(t)) : 1.0;
+    // With the trailing edge's fan the floor scales with the points around, from its value at
+    // the paper mesh's 128, so the whole family refines at the edges.
+    constexpr double floor_ni = 128.0;
     const double floor =
-        o.trailing_edge_fan_chords > 0.0 ? o.le_te_spacing_floor * 128.0 / o.ni : o.le_te_spacing_floor;
+        o.trailing_edge_fan_chords > 0.0 ? o.le_te_spacing_floor * floor_ni / o.ni : o.le_te_spacing_floor;
     double w = std::min(1.0, dsdt * (2.0 * pi / o.ni) / floor);
     if (hinge)
       for (double th : {t_h, 2.0 * pi - t_h}) w += 1.0 * std::exp(-std::pow((t - th) / 0.10, 2));
@@ -119,10 +123,9 @@ OMesh make_o_mesh(const geometry::Airfoil& airfoil, const OMeshOptions& o) {
   if (o.trailing_edge_fan_chords > 0.0) {
     const double L = o.trailing_edge_fan_chords;
     const Vec2 bisector = nrm[0];
-    auto turned = [&](const Vec2& n, double a) {
+    auto turned = [&](const Vec2& n, double a) -> Vec2 {
       const double full = std::atan2(bisector.x() * n.y() - bisector.y() * n.x(), bisector.dot(n));
-      const double angle = full * a / L, c = std::cos(angle), sn = std::sin(angle);
-      return Vec2(c * bisector.x() - sn * bisector.y(), sn * bisector.x() + c * bisector.y());
+      return Eigen::Rotation2Dd(full * a / L) * bisector;
     };
     double lower = 0.0, upper = 0.0;  // arc lengths from the trailing edge along each surface
     for (int k = 1; k < o.ni / 2; ++k) {

@@ -61,30 +61,28 @@ TEST(EulerSolver, UniformFlowStaysUniformOnAMovingDeformingMeshWithExplicitSteps
   EXPECT_LT(max_deviation_from_freestream(s), 1e-12);
 }
 
-TEST(EulerSolver, UniformFlowStaysUniformOnAMovingDeformingMeshWithDualTimeSteps) {
+// The largest departure from the freestream after 12 dual-time steps of the wobble on mesh m, the
+// airfoil boundary replaced by a far-field one.
+double dual_time_deviation_from_freestream(const mesh::OMeshOptions& m) {
   SolverOptions o = options(0.7, 2.0);
   o.inner = InnerBoundary::farfield;
-  EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), o);
-  s.set_pose(wobble(0.0));
-  const double dt = 0.5;
-  for (int step = 1; step <= 12; ++step)
-    s.step_dual_time(dt, InnerIterations{5, 0.0},
-                     [&](const SubiterationInfo& si) { return wobble(si.t_new); });
-  EXPECT_LT(max_deviation_from_freestream(s), 1e-12);
-}
-
-TEST(EulerSolver, UniformFlowStaysUniformWithTheTrailingEdgeFanFilledInDualTime) {
-  SolverOptions o = options(0.7, 2.0);
-  o.inner = InnerBoundary::farfield;
-  mesh::OMeshOptions m = mesh::o_mesh_preset("paper");
-  m.trailing_edge_fan_chords = 0.05;
   EulerSolver s(naca0012, m, o);
   s.set_pose(wobble(0.0));
   const double dt = 0.5;
   for (int step = 1; step <= 12; ++step)
     s.step_dual_time(dt, InnerIterations{5, 0.0},
                      [&](const SubiterationInfo& si) { return wobble(si.t_new); });
-  EXPECT_LT(max_deviation_from_freestream(s), 1e-12);
+  return max_deviation_from_freestream(s);
+}
+
+TEST(EulerSolver, UniformFlowStaysUniformOnAMovingDeformingMeshWithDualTimeSteps) {
+  EXPECT_LT(dual_time_deviation_from_freestream(mesh::o_mesh_preset("coarse")), 1e-12);
+}
+
+TEST(EulerSolver, UniformFlowStaysUniformWithTheTrailingEdgeFanFilledInDualTime) {
+  mesh::OMeshOptions m = mesh::o_mesh_preset("paper");
+  m.trailing_edge_fan_chords = 0.05;
+  EXPECT_LT(dual_time_deviation_from_freestream(m), 1e-12);
 }
 
 TEST(EulerSolver, Naca0012AtZeroIncidenceHasNoLiftAndNoMoment) {
