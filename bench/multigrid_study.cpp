@@ -4,9 +4,11 @@
 // Usage: bench_multigrid_study [--mesh coarse|paper|fine|NIxNJ] [--mach M] [--alpha DEG]
 //          [--levels L] [--cycle v|w] [--cfl C] [--cfl-coarse C] [--k2-coarse K] [--correction E]
 //          [--orders N] [--max N] [--farfield R] [--te-fan L] [--k4 K] [--history] [--trace] [--nested]
-//          [--ct5 STEPS [--cycles N] [--inner-drop D] [--inner-max N] [--dual-levels L] [--extrapolate]]
-// --ct5: then AGARD CT5 in dual time, STEPS per cycle; --dual-levels: the levels of its cycles
-// (MultigridOptions::dual_time_levels, 0: --levels); --extrapolate: each step from 2 U_n - U_n-1.
+//          [--ct5 STEPS [--cycles N] [--amplitude DEG] [--inner-drop D] [--inner-max N] [--dual-levels L]
+//          [--extrapolate]]
+// --ct5: then AGARD CT5 in dual time, STEPS per cycle (--amplitude: of the pitch, default 2.51 deg);
+// --dual-levels: the levels of its cycles (MultigridOptions::dual_time_levels, 0: --levels); --extrapolate:
+// each step from 2 U_n - U_n-1.
 // --te-fan: mesh.trailing_edge_fan_chords (OMeshOptions::trailing_edge_fan_chords).
 // --trace: the cycles stepped one at a time at the full Courant number from the first (no ramp, no
 // restart), each printing where the density changed most (docs/engine.md, "Meshes of 512 nodes
@@ -109,7 +111,7 @@ int main(int argc, char** argv) {
   int max_cycles = 3000;
   bool history = false, trace = false, nested = false;
   int ramp = 0, ct5_steps = 0;
-  double ct5_cycles = 1.0;
+  double ct5_cycles = 1.0, ct5_amplitude = 2.51;
   flow::InnerIterations inner{30, 0.0};
   flow::SolverOptions o;
   o.hinge_x = 0.75;
@@ -159,6 +161,8 @@ int main(int argc, char** argv) {
       inner.drop_orders = std::atof(next());
     else if (a == "--inner-max")
       inner.max_iterations = std::atoi(next());
+    else if (a == "--amplitude")
+      ct5_amplitude = std::atof(next());
     else if (a == "--cycles")
       ct5_cycles = std::atof(next());
     else if (a == "--ramp")
@@ -212,12 +216,13 @@ int main(int argc, char** argv) {
       o.cfl, r.iterations, r.residual_drop_orders, rate, r.growing, wall, s.loads().cl, s.loads().cd,
       s.loads().cm_quarter, r.converged ? "" : " (NOT converged)");
   if (ct5_steps > 0) {
-    // AGARD CT5: alpha = 0.016 + 2.51 sin(omega t) deg about the quarter chord, k = 0.0814.
+    // AGARD CT5: alpha = 0.016 + 2.51 sin(omega t) deg about the quarter chord, k = 0.0814
+    // (--amplitude: another amplitude than 2.51).
     const double k = 0.0814, omega = 2.0 * k * mach, period = 2.0 * pi / omega, dt = period / ct5_steps;
     auto pose = [&](double t) {
       mesh::SectionPose p;
-      p.alpha = (0.016 + 2.51 * std::sin(omega * t)) * deg_to_rad;
-      p.alpha_rate = 2.51 * deg_to_rad * omega * std::cos(omega * t);
+      p.alpha = (0.016 + ct5_amplitude * std::sin(omega * t)) * deg_to_rad;
+      p.alpha_rate = ct5_amplitude * deg_to_rad * omega * std::cos(omega * t);
       return p;
     };
     s.set_pose(pose(0.0));

@@ -92,6 +92,7 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
   fine.time = {c_new, dt};
   fine.cfl = options_.cfl;
   fine.hybrid = !coarse_.empty() && options_.multigrid.hybrid_smoother;
+  fine.smooth_update = smooth_dual_time_update_;
   InnerConvergence out;
   double first = 0.0;
   bool at_floor = false;

@@ -34,6 +34,8 @@ EulerSolver::EulerSolver(const geometry::Airfoil& airfoil, const mesh::OMeshOpti
   smoothing_ = ResidualSmoothing(mesh_.ni(), mesh_.nj(), eps);
   residual_.set_parallel(options_.parallel);
   coarse_.set_parallel(options_.parallel);
+  smooth_dual_time_update_ = mesh_options.trailing_edge_fan_chords > 0.0;
+  coarse_.set_dual_time_update_smoothing(smooth_dual_time_update_);
   set_pose(SectionPose{});
   set_uniform_flow();
 }

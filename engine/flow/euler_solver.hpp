@@ -261,6 +261,10 @@ class EulerSolver {
   double steady_cfl_limit_ = 0.0;       // the steady Courant number after its ramp (0: options_.cfl)
   double steady_progress_floor_ = 0.0;  // the fraction a steady solve's attempts have reported
   double steady_cfl_ = 0.0;             // the steady iterations' Courant number now (0: options_.cfl)
+  // Dual time smooths each level's local update, not its left-hand side, on a mesh with the
+  // trailing edge's fan (PseudoTimeProblem::smooth_update); elsewhere the form every calibration
+  // was made with.
+  bool smooth_dual_time_update_ = false;
 
   geometry::Airfoil airfoil_;
   mesh::OMesh mesh_;

@@ -17,6 +17,7 @@ PseudoTimeProblem CoarseLevels::problem(Level& c, const PhysicalTimeTerm& time) 
   p.time = time;
   p.cfl = options_.cfl_coarse;
   p.hybrid = options_.hybrid_smoother;
+  p.smooth_update = smooth_dual_time_update_;
   return p;
 }
 

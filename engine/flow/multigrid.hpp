@@ -59,6 +59,9 @@ class CoarseLevels {
   void move_to(const std::vector<Vec2>& x_new);
   /// The executor the levels' loops split over grid rows on (nullptr: serial; not owned).
   void set_parallel(ParallelRows* parallel);
+  /// Dual time: every level smooths its local update instead of its left-hand side
+  /// (PseudoTimeProblem::smooth_update).
+  void set_dual_time_update_smoothing(bool on) { smooth_dual_time_update_ = on; }
 
   /// The far field's outside states on every level from the fine level's (empty: freestream).
   void set_farfield_states(const std::vector<Conserved>& fine_states);
@@ -102,6 +105,7 @@ class CoarseLevels {
 
   MultigridOptions options_;
   ParallelRows* parallel_ = nullptr;
+  bool smooth_dual_time_update_ = false;
   std::vector<std::unique_ptr<Level>> levels_;
   // Per level l: the smoothing of its corrections on the next finer mesh (0: the fine mesh).
   std::vector<ResidualSmoothing> correction_smoothers_;

@@ -238,6 +238,11 @@ FLUTTERLAB_VECTOR_CLONES void dual_time_stage(const PseudoTimeProblem& p, Pseudo
   }
   stage_residual(s.res.flux, stage_dissipation(p, k, s, n0, n1), s.T, s.R, n0, n1);
   if (k == 0) squares(s.R, V, s.square, n0, n1);
+  if (p.smooth_update) {  // the local update alpha_k dtau* / V L, smoothed after this
+    const double* f = s.stage_factor.data() + k * nn;
+    for (std::size_t n = n0; n < n1; ++n)
+      for (int q = 0; q < 4; ++q) s.R[n][q] *= f[n];
+  }
 }
 
 // Dual-time form: the physical-time term at U(0), point-implicit in every stage.
@@ -259,7 +264,12 @@ double dual_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, Pse
       },
       [&](int k, std::size_t n0, std::size_t n1) { dual_time_stage(p, s, k, n0, n1); },
       [&](int k, std::size_t n0, std::size_t n1) {
-        stage_update(s.U0, s.stage_factor.data() + k * nn, s.R, U, n0, n1);
+        if (p.smooth_update) {
+          for (std::size_t n = n0; n < n1; ++n)
+            for (int q = 0; q < 4; ++q) U[n][q] = s.U0[n][q] - s.R[n][q];
+        } else {
+          stage_update(s.U0, s.stage_factor.data() + k * nn, s.R, U, n0, n1);
+        }
       },
       then);
   return rms_of_squares(s.square);

@@ -14,7 +14,12 @@
 //    (residual_smoothing.hpp) applied to the local update (the local steps vary strongly);
 //  - dual time: U(k) = U(0) - alpha_k dtau* / V S[R(U(k-1)) + c_new V U(0) / dt + s],
 //    dtau* = dtau / (1 + c_new alpha_k dtau / dt): the physical-time term point-implicit, so the
-//    stage stays stable when dtau exceeds dt.
+//    stage stays stable when dtau exceeds dt; or, with `smooth_update`, the local update smoothed
+//    as in the steady form, U(k) = U(0) - S[alpha_k dtau* / V (R(U(k-1)) + c_new V U(0) / dt + s)].
+//    The same fixed point (S is invertible). Smoothing L itself mixes neighbours' flux balances,
+//    which scale with their areas: where those change by orders of magnitude from node to node (the
+//    trailing edge's fan, mesh.trailing_edge_fan_chords), a large cell's balance lands on a small
+//    cell and the cycles stall (docs/engine.md, "Grid convergence against Vassberg & Jameson (2010)").
 // Every loop splits over grid rows on the residual's executor (EulerResidual::parallel), node by
 // node as the serial loop computes them; the RMS is summed after the loop in node order. A stage's
 // node work (the update before it, its local steps and residual, the smoothing's rings) runs inside
@@ -45,7 +50,8 @@ struct PseudoTimeProblem {
   const std::vector<Conserved>* source = nullptr;  // s (nullptr: zero)
   PhysicalTimeTerm time;
   double cfl = 6.0;
-  bool hybrid = false;  // Jameson's hybrid dissipation stages (runge_kutta5.hpp), else the paper's
+  bool hybrid = false;         // Jameson's hybrid dissipation stages (runge_kutta5.hpp), else the paper's
+  bool smooth_update = false;  // dual time: smooth the local update, not the left-hand side (above)
 };
 
 /// Scratch arrays of one level, kept between steps (no allocation in the iterations).

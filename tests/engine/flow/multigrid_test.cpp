@@ -159,6 +159,46 @@ TEST(Multigrid, DualTimeStepsIterateToTheirResidualDrop) {
   EXPECT_NEAR(run(6.0, 1, nullptr), cl6, 1e-4 * std::abs(cl6));
 }
 
+// On a mesh with the trailing edge's fan (mesh.trailing_edge_fan_chords) the node areas change by
+// orders of magnitude from node to node behind the trailing edge; there the dual-time stages
+// smooth the local update rather than the left-hand side (pseudo_time.hpp). With the left-hand
+// side smoothed, every step stopped at its cap 0.1-0.3 orders down (AGARD CT5, paper mesh). Now
+// every step reaches its drop in about the default mesh's cycles, and a tighter drop moves the
+// flow as little as it does there: over the fan lengths measured and the coarse and paper meshes.
+TEST(Multigrid, DualTimeCyclesReachTheirDropOnMeshesWithTheTrailingEdgeFan) {
+  auto run = [](const char* preset, double fan, double orders, std::vector<InnerConvergence>* steps) {
+    mesh::OMeshOptions m = mesh::o_mesh_preset(preset);
+    m.trailing_edge_fan_chords = fan;
+    EulerSolver s(naca0012, m, options(0.755, 0.0, 4));
+    const std::vector<InnerConvergence> c = ct5_steps(s, 6, InnerIterations{orders > 2.0 ? 200 : 50, orders});
+    if (steps) *steps = c;
+    return s.loads().cl;
+  };
+  auto mean_iterations = [](const std::vector<InnerConvergence>& steps) {
+    double sum = 0.0;
+    for (const InnerConvergence& c : steps) sum += c.iterations;
+    return sum / static_cast<double>(steps.size());
+  };
+  for (const char* preset : {"coarse", "paper"}) {
+    std::vector<InnerConvergence> plain;
+    run(preset, 0.0, 2.0, &plain);
+    for (const double fan : {0.02, 0.035, 0.05}) {
+      std::vector<InnerConvergence> steps;
+      run(preset, fan, 2.0, &steps);
+      for (const InnerConvergence& c : steps) {
+        EXPECT_TRUE(c.reached) << preset << " fan " << fan << ": " << c.drop_orders << " orders in "
+                               << c.iterations;
+        EXPECT_GE(c.drop_orders, 2.0) << preset << " fan " << fan;
+      }
+      EXPECT_LT(mean_iterations(steps), 1.5 * mean_iterations(plain))
+          << preset << " fan " << fan << ": " << mean_iterations(steps) << " cycles a step, the default mesh "
+          << mean_iterations(plain);
+      const double cl3 = run(preset, fan, 3.0, nullptr), cl6 = run(preset, fan, 6.0, nullptr);
+      EXPECT_LT(std::abs(cl3 - cl6), 1e-3 * std::abs(cl6)) << preset << " fan " << fan;
+    }
+  }
+}
+
 // Starting each step from 2 U_n - U_n-1 instead of U_n: the drop is measured from the same
 // reference (the residual of U_n; on the first BDF2 step, where U_n is the same in both runs, the
 // reference is the same number), every step reaches it, in fewer iterations in all, and the flow
