@@ -1728,11 +1728,9 @@ components:
                 / TE spacing then halves with each doubling of mesh.ni, so the mesh refines there. 0: the
                 lines leave along the surface normal and the fan is two cells wide on every mesh, which biases
                 transonic lift high (NACA 0012 M 0.80: +3 % on the paper mesh; docs/engine.md, Grid
-                convergence). 0.05 is the value measured. With it the multigrid converges in dual time on the
-                coarse and paper meshes in about the default mesh's cycles; from 256 points around, or from
-                0.1, its dual-time cycles stall: take numerics.multigrid_levels 2 there. In steady runs from
-                256 points around the multigrid stalls: take numerics.multigrid_levels 1 (a single grid
-                converges, more slowly). Unit: chords."
+                convergence). 0.05 is the value measured. With the fan the multigrid smooths its residuals
+                more (the cells at the trailing edge are slivers) and converges steady and dual-time runs up
+                to 512 points around; on 1,024 x 256 it stalls. Unit: chords."
               type: number
               minimum: 0
               maximum: 0.5

@@ -15,6 +15,11 @@ mesh::OMeshOptions with_hinge(mesh::OMeshOptions o, double hinge_x) {
   if (hinge_x > 0.0 && hinge_x < 1.0) o.hinge_x_over_c = hinge_x;
   return o;
 }
+bool has_trailing_edge_fan(const mesh::OMeshOptions& o) { return o.trailing_edge_fan_chords > 0.0; }
+// The Courant number the multigrid's residual smoothing is reckoned from (multigrid_options.hpp).
+double multigrid_smoothing_cfl_of(const mesh::OMeshOptions& o) {
+  return has_trailing_edge_fan(o) ? multigrid_smoothing_cfl_fan : multigrid_smoothing_cfl;
+}
 }  // namespace
 
 EulerSolver::EulerSolver(const geometry::Airfoil& airfoil, const mesh::OMeshOptions& mesh_options,
@@ -25,16 +30,18 @@ EulerSolver::EulerSolver(const geometry::Airfoil& airfoil, const mesh::OMeshOpti
       options_(options),
       deformer_(mesh_, airfoil_, {options.pitch_axis_x, options.hinge_x}),
       residual_(mesh_, topo_, {options.k2, options.k4, 0.0, options.inner}, options.freestream),
-      coarse_(mesh_, options.multigrid, options.inner, options.freestream, multigrid_smoothing_cfl) {
+      coarse_(mesh_, options.multigrid, options.inner, options.freestream,
+              multigrid_smoothing_cfl_of(mesh_options)) {
   if (!(options_.cfl > 0.0)) options_.cfl = coarse_.empty() ? default_cfl_single_grid : default_cfl_multigrid;
   const double eps =
       options_.smoothing_epsilon >= 0.0
           ? options_.smoothing_epsilon
-          : ResidualSmoothing::epsilon_for(options_.cfl, coarse_.empty() ? 7.0 : multigrid_smoothing_cfl);
+          : ResidualSmoothing::epsilon_for(options_.cfl,
+                                           coarse_.empty() ? 7.0 : multigrid_smoothing_cfl_of(mesh_options));
   smoothing_ = ResidualSmoothing(mesh_.ni(), mesh_.nj(), eps);
   residual_.set_parallel(options_.parallel);
   coarse_.set_parallel(options_.parallel);
-  smooth_dual_time_update_ = mesh_options.trailing_edge_fan_chords > 0.0;
+  smooth_dual_time_update_ = has_trailing_edge_fan(mesh_options);
   coarse_.set_dual_time_update_smoothing(smooth_dual_time_update_);
   set_pose(SectionPose{});
   set_uniform_flow();

@@ -8,6 +8,13 @@ enum class MultigridCycle { v, w };
 // (residual_smoothing.hpp): 0.25 at cfl 12. The measurements behind it and the Courant numbers
 // below: docs/engine.md, "Multigrid and dual-time convergence" (the table of choices).
 inline constexpr double multigrid_smoothing_cfl = 8.5;
+// On a mesh with the trailing edge's fan (mesh.trailing_edge_fan_chords) 7.5 instead: eps 0.39 at
+// cfl 12. The fan's cells at the trailing edge are slivers whose two families of lines meet at
+// the trailing edge's half angle (about 8 deg on the NACA 0012), where the sum of the directional
+// spectral radii overstates the stable step; with 0.25 the W cycle stalls from 256 points around,
+// the wall nodes beside the trailing edge in a growing sawtooth (docs/engine.md, "Grid
+// convergence against Vassberg & Jameson (2010)").
+inline constexpr double multigrid_smoothing_cfl_fan = 7.5;
 // The Courant numbers of the steady and pseudo-time iterations when the case leaves numerics.cfl
 // at 0: 12 with multigrid, 6 on the single grid (the scheme is stable unsmoothed to about 7; at 12
 // with smoothing the single grid stalls in a limit cycle).

@@ -73,6 +73,23 @@ TEST(Multigrid, CyclesHardlyGrowWhenTheMeshIsDoubled) {
       << a.iterations << " cycles on 64 x 16, " << b.iterations << " on 128 x 32";
 }
 
+// The same on meshes with the trailing edge's fan (mesh.trailing_edge_fan_chords), whose slivers at
+// the trailing edge take more residual smoothing (multigrid_options.hpp, multigrid_smoothing_cfl_fan):
+// with the default mesh's, the W cycle stalled from 256 points around (0.1 orders in 600 cycles).
+TEST(Multigrid, CyclesHardlyGrowWhenAMeshWithTheTrailingEdgeFanIsDoubled) {
+  for (const double fan : {0.05, 0.1}) {
+    mesh::OMeshOptions paper = mesh::o_mesh_preset("paper"), fine = mesh::o_mesh_preset("fine");
+    paper.trailing_edge_fan_chords = fine.trailing_edge_fan_chords = fan;
+    EulerSolver a(naca0012, paper, options(0.8, 1.25, 4)), b(naca0012, fine, options(0.8, 1.25, 4));
+    const SteadyResult ra = solve(a, 6.0, 600), rb = solve(b, 6.0, 600);
+    ASSERT_TRUE(ra.converged) << fan << ": " << ra.residual_drop_orders << " orders in 600 cycles";
+    ASSERT_TRUE(rb.converged) << fan << ": " << rb.residual_drop_orders << " orders in 600 cycles";
+    EXPECT_LT(rb.iterations, 1.5 * ra.iterations)
+        << fan << ": " << ra.iterations << " cycles on 128 x 32, " << rb.iterations << " on 256 x 64";
+    EXPECT_EQ(rb.restarts, 0) << fan;
+  }
+}
+
 TEST(Multigrid, VCyclesConvergeToo) {
   EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), options(0.5, 1.25, 3, MultigridCycle::v));
   const SteadyResult r = solve(s, 6.0, 3000);
@@ -159,12 +176,13 @@ TEST(Multigrid, DualTimeStepsIterateToTheirResidualDrop) {
   EXPECT_NEAR(run(6.0, 1, nullptr), cl6, 1e-4 * std::abs(cl6));
 }
 
-// On a mesh with the trailing edge's fan (mesh.trailing_edge_fan_chords) the node areas change by
-// orders of magnitude from node to node behind the trailing edge; there the dual-time stages
-// smooth the local update rather than the left-hand side (pseudo_time.hpp). With the left-hand
-// side smoothed, every step stopped at its cap 0.1-0.3 orders down (AGARD CT5, paper mesh). Now
-// every step reaches its drop in about the default mesh's cycles, and a tighter drop moves the
-// flow as little as it does there: over the fan lengths measured and the coarse and paper meshes.
+// On a mesh with the trailing edge's fan (mesh.trailing_edge_fan_chords) the dual-time cycles stalled,
+// every step at its cap 0.1-0.3 orders down (AGARD CT5, paper mesh). There the multigrid now smooths
+// its residuals more (multigrid_options.hpp, multigrid_smoothing_cfl_fan), and the dual-time stages
+// smooth the local update rather than the left-hand side, whose flux balances scale with node areas
+// that change by orders of magnitude from node to node behind the trailing edge (pseudo_time.hpp).
+// Every step reaches its drop in about the default mesh's cycles, and a tighter drop moves the
+// flow as little as it does there: over fan lengths and the coarse and paper meshes.
 TEST(Multigrid, DualTimeCyclesReachTheirDropOnMeshesWithTheTrailingEdgeFan) {
   auto run = [](const char* preset, double fan, double orders, std::vector<InnerConvergence>* steps) {
     mesh::OMeshOptions m = mesh::o_mesh_preset(preset);
@@ -182,7 +200,7 @@ TEST(Multigrid, DualTimeCyclesReachTheirDropOnMeshesWithTheTrailingEdgeFan) {
   for (const char* preset : {"coarse", "paper"}) {
     std::vector<InnerConvergence> plain;
     run(preset, 0.0, 2.0, &plain);
-    for (const double fan : {0.02, 0.035, 0.05}) {
+    for (const double fan : {0.02, 0.05, 0.1, 0.2}) {
       std::vector<InnerConvergence> steps;
       run(preset, fan, 2.0, &steps);
       for (const InnerConvergence& c : steps) {
