@@ -1729,8 +1729,8 @@ components:
                 lines leave along the surface normal and the fan is two cells wide on every mesh, which biases
                 transonic lift high (NACA 0012 M 0.80: +3 % on the paper mesh; docs/engine.md, Grid
                 convergence). 0.05 is the value measured. With the fan the multigrid smooths its residuals
-                more (the cells at the trailing edge are slivers) and converges steady and dual-time runs up
-                to 512 points around; on 1,024 x 256 it stalls. Unit: chords."
+                more (the cells at the trailing edge are slivers); it converged steady runs up to 1,024 x 256
+                and dual-time runs up to 256 x 64, the meshes tried. Unit: chords."
               type: number
               minimum: 0
               maximum: 0.5

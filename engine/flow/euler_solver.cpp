@@ -16,9 +16,17 @@ mesh::OMeshOptions with_hinge(mesh::OMeshOptions o, double hinge_x) {
   return o;
 }
 bool has_trailing_edge_fan(const mesh::OMeshOptions& o) { return o.trailing_edge_fan_chords > 0.0; }
-// The Courant number the multigrid's residual smoothing is reckoned from (multigrid_options.hpp).
-double multigrid_smoothing_cfl_of(const mesh::OMeshOptions& o) {
-  return has_trailing_edge_fan(o) ? multigrid_smoothing_cfl_fan : multigrid_smoothing_cfl;
+// The multigrid's residual smoothing eps on a level at Courant number cfl (multigrid_options.hpp):
+// reckoned from 8.5, from 7.5 with the trailing edge's fan, and at least 0.7 on meshes of more than
+// 256 points around.
+double multigrid_smoothing_epsilon(const mesh::OMeshOptions& o, int ni, double cfl) {
+  const double eps = ResidualSmoothing::epsilon_for(
+      cfl, has_trailing_edge_fan(o) ? multigrid_smoothing_cfl_fan : multigrid_smoothing_cfl);
+  return ni > fine_mesh_smoothing_ni ? std::max(eps, fine_mesh_smoothing_epsilon) : eps;
+}
+MultigridOptions with_level_smoothing(MultigridOptions m, const mesh::OMeshOptions& o, int ni) {
+  if (m.smoothing_epsilon < 0.0) m.smoothing_epsilon = multigrid_smoothing_epsilon(o, ni, m.cfl_coarse);
+  return m;
 }
 }  // namespace
 
@@ -30,14 +38,14 @@ EulerSolver::EulerSolver(const geometry::Airfoil& airfoil, const mesh::OMeshOpti
       options_(options),
       deformer_(mesh_, airfoil_, {options.pitch_axis_x, options.hinge_x}),
       residual_(mesh_, topo_, {options.k2, options.k4, 0.0, options.inner}, options.freestream),
-      coarse_(mesh_, options.multigrid, options.inner, options.freestream,
-              multigrid_smoothing_cfl_of(mesh_options)) {
+      coarse_(mesh_, with_level_smoothing(options.multigrid, mesh_options, mesh_.ni()), options.inner,
+              options.freestream) {
   if (!(options_.cfl > 0.0)) options_.cfl = coarse_.empty() ? default_cfl_single_grid : default_cfl_multigrid;
   const double eps =
       options_.smoothing_epsilon >= 0.0
           ? options_.smoothing_epsilon
-          : ResidualSmoothing::epsilon_for(options_.cfl,
-                                           coarse_.empty() ? 7.0 : multigrid_smoothing_cfl_of(mesh_options));
+          : (coarse_.empty() ? ResidualSmoothing::epsilon_for(options_.cfl, 7.0)
+                             : multigrid_smoothing_epsilon(mesh_options, mesh_.ni(), options_.cfl));
   smoothing_ = ResidualSmoothing(mesh_.ni(), mesh_.nj(), eps);
   residual_.set_parallel(options_.parallel);
   coarse_.set_parallel(options_.parallel);
@@ -96,9 +104,8 @@ void EulerSolver::check_state(const std::string& when) const {
                         std::to_string(n % ni) + ", j " + std::to_string(n / ni) + ", x " +
                         general_text(x_[n].x(), 6) + ", y " + general_text(x_[n].y(), 6) + "): density " +
                         general_text(U_[n][0], 6) + ", pressure " + general_text(pressure(U_[n]), 6) +
-                        "; try a smaller numerics.cfl, fewer numerics.multigrid_levels (3 on meshes of 512 "
-                        "or more nodes around: docs/engine.md, Multigrid), a finer mesh or more shock "
-                        "dissipation (numerics.k2 1)");
+                        "; try a smaller numerics.cfl, fewer numerics.multigrid_levels, a finer mesh or "
+                        "more shock dissipation (numerics.k2 1)");
 }
 
 // The far-field state of a compressible point vortex of circulation Gamma = V c Cl / 2 at the

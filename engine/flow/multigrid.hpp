@@ -35,9 +35,10 @@ namespace flutterlab::flow {
 class CoarseLevels {
  public:
   /// Up to options.levels - 1 coarse levels below `fine` (fewer where a level would have fewer
-  /// than 16 nodes around or 5 rings).
+  /// than 16 nodes around or 5 rings). Their residual smoothing: options.smoothing_epsilon, or
+  /// below 0 epsilon_for(cfl_coarse, multigrid_smoothing_cfl).
   CoarseLevels(const mesh::OMesh& fine, const MultigridOptions& options, InnerBoundary inner,
-               const Freestream& freestream, double smoothing_cfl_explicit);
+               const Freestream& freestream);
   CoarseLevels(const CoarseLevels&) = delete;
   CoarseLevels& operator=(const CoarseLevels&) = delete;
 

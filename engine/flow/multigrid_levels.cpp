@@ -17,7 +17,7 @@ std::vector<Vec2> subset(const std::vector<Vec2>& x_fine, const std::vector<int>
 }  // namespace
 
 CoarseLevels::CoarseLevels(const mesh::OMesh& fine, const MultigridOptions& options, InnerBoundary inner,
-                           const Freestream& freestream, double smoothing_cfl_explicit)
+                           const Freestream& freestream)
     : options_(options) {
   const mesh::OMesh* finer = &fine;
   const std::vector<int>* finer_finest = nullptr;  // the finer level's map to the fine mesh (fine: identity)
@@ -97,7 +97,7 @@ CoarseLevels::CoarseLevels(const mesh::OMesh& fine, const MultigridOptions& opti
         ResidualSmoothing(nic, njc,
                           options.smoothing_epsilon >= 0.0
                               ? options.smoothing_epsilon
-                              : ResidualSmoothing::epsilon_for(options.cfl_coarse, smoothing_cfl_explicit));
+                              : ResidualSmoothing::epsilon_for(options.cfl_coarse, multigrid_smoothing_cfl));
     correction_smoothers_.emplace_back(nic, njc, options.correction_smoothing);
     levels_.push_back(std::move(c));
     finer = &levels_.back()->mesh;

@@ -15,6 +15,14 @@ inline constexpr double multigrid_smoothing_cfl = 8.5;
 // the wall nodes beside the trailing edge in a growing sawtooth (docs/engine.md, "Grid
 // convergence against Vassberg & Jameson (2010)").
 inline constexpr double multigrid_smoothing_cfl_fan = 7.5;
+// On meshes of more than 256 points around, eps at least 0.7 on every level. With the rule's 0.25
+// the 4-level W cycle diverges there from the impulsive start, or stalls after a restart, a
+// disturbance running upstream from the upper shock (docs/engine.md, "Meshes of 512 nodes around
+// or more"). NACA 0012 M 0.80 a 1.25, cycles to 6 orders: 384 x 96 154 (0.7: 179); 512 x 128
+// diverges at 0.25, stalls at 0.5, 254 at 0.7, 359 at 1.0; 768 x 192 stalls at 0.5, 482 at 0.7;
+// 1,024 x 256 642 at 0.7 (with the fan 0.6 stalls).
+inline constexpr int fine_mesh_smoothing_ni = 256;
+inline constexpr double fine_mesh_smoothing_epsilon = 0.7;
 // The Courant numbers of the steady and pseudo-time iterations when the case leaves numerics.cfl
 // at 0: 12 with multigrid, 6 on the single grid (the scheme is stable unsmoothed to about 7; at 12
 // with smoothing the single grid stalls in a limit cycle).

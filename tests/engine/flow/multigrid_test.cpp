@@ -90,6 +90,24 @@ TEST(Multigrid, CyclesHardlyGrowWhenAMeshWithTheTrailingEdgeFanIsDoubled) {
   }
 }
 
+// Meshes of more than 256 points around, whose 4-level W cycle diverged from the impulsive start
+// with the rule's smoothing (eps 0.25; 512 x 128 in cycle 74, then solved again with a ramp in
+// 433 cycles), converge from it with eps 0.7 (multigrid_options.hpp, fine_mesh_smoothing_epsilon).
+TEST(Multigrid, MeshesOfMoreThan256PointsAroundConvergeFromTheImpulsiveStart) {
+  for (const auto& [ni, nj] : {std::pair{384, 96}, std::pair{512, 128}}) {
+    mesh::OMeshOptions m = mesh::o_mesh_preset("paper");
+    m.ni = ni;
+    m.nj = nj;
+    EulerSolver s(naca0012, m, options(0.8, 1.25, 4));
+    const SteadyResult r = solve(s, 6.0, 600);
+    EXPECT_TRUE(r.converged) << ni << ": " << r.residual_drop_orders << " orders in " << r.iterations;
+    EXPECT_EQ(r.restarts, 0) << ni << ": diverged in cycle " << r.diverged_at_iteration;
+    // The lift of the family (docs/engine.md, grid convergence: 0.368038 on 256 x 64, 0.369141 on
+    // 512 x 128), not a stalled flow's.
+    EXPECT_NEAR(s.loads().cl, 0.3685, 0.001) << ni;
+  }
+}
+
 TEST(Multigrid, VCyclesConvergeToo) {
   EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), options(0.5, 1.25, 3, MultigridCycle::v));
   const SteadyResult r = solve(s, 6.0, 3000);
@@ -302,7 +320,7 @@ TEST(Multigrid, DualTimeOnTwoLevelsConvergesToTheSameFlow) {
   for (const auto& [dual_levels, expected] : {std::pair{0, 2}, {2, 1}, {3, 2}, {5, 2}, {1, 0}}) {
     MultigridOptions m = options(0.755, 0.0, 4).multigrid;  // 64 x 16: 2 coarse levels
     m.dual_time_levels = dual_levels;
-    const CoarseLevels levels(fine, m, InnerBoundary::wall, Freestream{0.755, 0.0}, multigrid_smoothing_cfl);
+    const CoarseLevels levels(fine, m, InnerBoundary::wall, Freestream{0.755, 0.0});
     EXPECT_EQ(levels.size(), 2u);
     EXPECT_EQ(levels.extrapolated_step_size(), static_cast<std::size_t>(expected)) << dual_levels;
   }
