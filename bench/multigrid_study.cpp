@@ -226,7 +226,10 @@ int main(int argc, char** argv) {
       return p;
     };
     s.set_pose(pose(0.0));
-    s.solve_steady(c, {});
+    const flow::SteadyResult start = s.solve_steady(c, {});
+    if (!start.converged)  // the dual-time steps would start from a flow that is not the steady one
+      std::printf("CT5's steady start at its mean pose NOT converged: %.2f orders in %d cycles\n",
+                  start.residual_drop_orders, start.iterations);
     const long n = std::lround(ct5_cycles * ct5_steps);
     double cl_lo = 1e9, cl_hi = -1e9, cm_lo = 1e9, cm_hi = -1e9, drop_min = 1e9, drop_sum = 0, it_sum = 0;
     int it_max = 0, capped = 0;

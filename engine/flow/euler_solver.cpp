@@ -19,13 +19,13 @@ bool has_trailing_edge_fan(const mesh::OMeshOptions& o) { return o.trailing_edge
 // The multigrid's residual smoothing eps on a level at Courant number cfl (multigrid_options.hpp):
 // reckoned from 8.5, from 7.5 with the trailing edge's fan, and at least 0.7 on meshes of more than
 // 256 points around.
-double multigrid_smoothing_epsilon(const mesh::OMeshOptions& o, int ni, double cfl) {
-  const double eps = ResidualSmoothing::epsilon_for(
-      cfl, has_trailing_edge_fan(o) ? multigrid_smoothing_cfl_fan : multigrid_smoothing_cfl);
+double multigrid_smoothing_epsilon(bool fan, int ni, double cfl) {
+  const double eps =
+      ResidualSmoothing::epsilon_for(cfl, fan ? multigrid_smoothing_cfl_fan : multigrid_smoothing_cfl);
   return ni > fine_mesh_smoothing_ni ? std::max(eps, fine_mesh_smoothing_epsilon) : eps;
 }
-MultigridOptions with_level_smoothing(MultigridOptions m, const mesh::OMeshOptions& o, int ni) {
-  if (m.smoothing_epsilon < 0.0) m.smoothing_epsilon = multigrid_smoothing_epsilon(o, ni, m.cfl_coarse);
+MultigridOptions with_level_smoothing(MultigridOptions m, bool fan, int ni) {
+  if (m.smoothing_epsilon < 0.0) m.smoothing_epsilon = multigrid_smoothing_epsilon(fan, ni, m.cfl_coarse);
   return m;
 }
 }  // namespace
@@ -38,14 +38,14 @@ EulerSolver::EulerSolver(const geometry::Airfoil& airfoil, const mesh::OMeshOpti
       options_(options),
       deformer_(mesh_, airfoil_, {options.pitch_axis_x, options.hinge_x}),
       residual_(mesh_, topo_, {options.k2, options.k4, 0.0, options.inner}, options.freestream),
-      coarse_(mesh_, with_level_smoothing(options.multigrid, mesh_options, mesh_.ni()), options.inner,
-              options.freestream) {
+      coarse_(mesh_, with_level_smoothing(options.multigrid, has_trailing_edge_fan(mesh_options), mesh_.ni()),
+              options.inner, options.freestream) {
   if (!(options_.cfl > 0.0)) options_.cfl = coarse_.empty() ? default_cfl_single_grid : default_cfl_multigrid;
-  const double eps =
-      options_.smoothing_epsilon >= 0.0
-          ? options_.smoothing_epsilon
-          : (coarse_.empty() ? ResidualSmoothing::epsilon_for(options_.cfl, 7.0)
-                             : multigrid_smoothing_epsilon(mesh_options, mesh_.ni(), options_.cfl));
+  const double eps = options_.smoothing_epsilon >= 0.0
+                         ? options_.smoothing_epsilon
+                         : (coarse_.empty() ? ResidualSmoothing::epsilon_for(options_.cfl, 7.0)
+                                            : multigrid_smoothing_epsilon(has_trailing_edge_fan(mesh_options),
+                                                                          mesh_.ni(), options_.cfl));
   smoothing_ = ResidualSmoothing(mesh_.ni(), mesh_.nj(), eps);
   residual_.set_parallel(options_.parallel);
   coarse_.set_parallel(options_.parallel);

@@ -264,12 +264,10 @@ double dual_time_step(std::vector<Conserved>& U, const PseudoTimeProblem& p, Pse
       },
       [&](int k, std::size_t n0, std::size_t n1) { dual_time_stage(p, s, k, n0, n1); },
       [&](int k, std::size_t n0, std::size_t n1) {
-        if (p.smooth_update) {
-          for (std::size_t n = n0; n < n1; ++n)
-            for (int q = 0; q < 4; ++q) U[n][q] = s.U0[n][q] - s.R[n][q];
-        } else {
+        if (p.smooth_update)
+          steady_update(U, s, 1.0, n0, n1);  // R is already the smoothed update (dual_time_stage)
+        else
           stage_update(s.U0, s.stage_factor.data() + k * nn, s.R, U, n0, n1);
-        }
       },
       then);
   return rms_of_squares(s.square);

@@ -19,7 +19,9 @@
 //    The same fixed point (S is invertible). Smoothing L itself mixes neighbours' flux balances,
 //    which scale with their areas: where those change by orders of magnitude from node to node (the
 //    trailing edge's fan, mesh.trailing_edge_fan_chords), a large cell's balance lands on a small
-//    cell and the cycles stall (docs/engine.md, "Grid convergence against Vassberg & Jameson (2010)").
+//    cell. With the fan's stronger smoothing (multigrid_options.hpp) that costs cycles only on long
+//    fans (coarse mesh, fan 0.2: 25 cycles a step against under 21 with the update smoothed;
+//    docs/engine.md, "Grid convergence against Vassberg & Jameson (2010)").
 // Every loop splits over grid rows on the residual's executor (EulerResidual::parallel), node by
 // node as the serial loop computes them; the RMS is summed after the loop in node order. A stage's
 // node work (the update before it, its local steps and residual, the smoothing's rings) runs inside

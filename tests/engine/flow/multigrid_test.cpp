@@ -75,7 +75,7 @@ TEST(Multigrid, CyclesHardlyGrowWhenTheMeshIsDoubled) {
 
 // The same on meshes with the trailing edge's fan (mesh.trailing_edge_fan_chords), whose slivers at
 // the trailing edge take more residual smoothing (multigrid_options.hpp, multigrid_smoothing_cfl_fan):
-// with the default mesh's, the W cycle stalled from 256 points around (0.1 orders in 600 cycles).
+// with the default mesh's, the W cycle stalled from 256 points around (0.08 orders in 600 cycles).
 TEST(Multigrid, CyclesHardlyGrowWhenAMeshWithTheTrailingEdgeFanIsDoubled) {
   for (const double fan : {0.05, 0.1}) {
     mesh::OMeshOptions paper = mesh::o_mesh_preset("paper"), fine = mesh::o_mesh_preset("fine");
