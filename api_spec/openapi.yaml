@@ -1829,6 +1829,19 @@ components:
               maximum: 10000
               default: 40
               x-unit: steps
+            time_order:
+              description: "Dual time: the order of the backward differentiation formula in physical time, flow and
+                structure: 2 (BDF2, A-stable) or 3 (BDF3, A(86 deg)-stable; its first two steps BDF1 and
+                BDF2). A forced motion's loads converge at third order with BDF3 (AGARD CT5 on the paper mesh:
+                the first-harmonic Cl within 0.03 % of the converged answer at 20 steps per cycle, BDF2 1.1
+                %), and its frequency error is 0.02 % at 40 steps per cycle (BDF2 0.8 %); but it amplifies a
+                free oscillation by about as much per cycle as BDF2 damps it (0.6 % at 40 steps), so a growth
+                rate or a flutter speed is no better with it (docs/engine.md, Third-order time steps)."
+              type: integer
+              minimum: 2
+              maximum: 3
+              default: 2
+              x-unit: ""
             min_steps_per_cycle:
               description: "Dual time, kinds response, flutter and flutter_sweep (Euler): the fewest time steps per cycle of
                 the response's frequency. A response whose first 2 tbar show fewer at numerics.steps_per_tbar

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/analysis/first_harmonic.hpp"
 #include "engine/flow/euler_solver.hpp"
 
 using namespace flutterlab;
@@ -171,6 +172,8 @@ int main(int argc, char** argv) {
       o.smoothing_epsilon = o.multigrid.smoothing_epsilon = std::atof(next());
     else if (a == "--dual-levels")
       o.multigrid.dual_time_levels = std::atoi(next());
+    else if (a == "--bdf3")
+      o.time_order = 3;
     else if (a == "--extrapolate")
       o.dual_time_extrapolate = true;
     else if (a == "--paper-smoother")
@@ -233,6 +236,7 @@ int main(int argc, char** argv) {
     const long n = std::lround(ct5_cycles * ct5_steps);
     double cl_lo = 1e9, cl_hi = -1e9, cm_lo = 1e9, cm_hi = -1e9, drop_min = 1e9, drop_sum = 0, it_sum = 0;
     int it_max = 0, capped = 0;
+    std::vector<double> last_tbar, last_cl, last_cm;  // the last cycle, for its first harmonics
     const auto t1 = std::chrono::steady_clock::now();
     for (long step = 1; step <= n; ++step) {
       const mesh::SectionPose target = pose(step * dt);
@@ -244,6 +248,9 @@ int main(int argc, char** argv) {
       it_max = std::max(it_max, ic.iterations);
       capped += !ic.reached;
       if (step > n - ct5_steps) {
+        last_tbar.push_back(static_cast<double>(step) / ct5_steps);
+        last_cl.push_back(s.loads().cl);
+        last_cm.push_back(s.loads().cm_quarter);
         cl_lo = std::min(cl_lo, s.loads().cl), cl_hi = std::max(cl_hi, s.loads().cl);
         cm_lo = std::min(cm_lo, s.loads().cm_quarter), cm_hi = std::max(cm_hi, s.loads().cm_quarter);
       }
@@ -251,9 +258,11 @@ int main(int argc, char** argv) {
     const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     std::printf(
         "CT5 %d steps/cycle, %.2f cycles: %.2f s per cycle, inner iterations mean %.1f max %d, drop min %.2f "
-        "mean %.2f, %d at cap; last cycle Cl amplitude %.6f Cm amplitude %.6f\n",
+        "mean %.2f, %d at cap; last cycle Cl amplitude %.6f Cm amplitude %.6f (half the range of the "
+        "samples); first harmonic Cl %.6f Cm %.6f\n",
         ct5_steps, ct5_cycles, w / ct5_cycles, it_sum / n, it_max, drop_min, drop_sum / n, capped,
-        0.5 * (cl_hi - cl_lo), 0.5 * (cm_hi - cm_lo));
+        0.5 * (cl_hi - cl_lo), 0.5 * (cm_hi - cm_lo), std::abs(analysis::first_harmonic(last_tbar, last_cl)),
+        std::abs(analysis::first_harmonic(last_tbar, last_cm)));
   }
   return r.converged ? 0 : 1;
 }

@@ -58,6 +58,7 @@ struct NumericsSpec {
   double k2 = 0.5;                    // JST 2nd-difference coefficient
   double k4 = 1.0 / 32.0;             // JST 4th-difference coefficient
   int steps_per_tbar = 40;            // dual time: physical steps per tbar
+  int time_order = 2;                 // dual time: BDF order in physical time (2 or 3)
   int min_steps_per_cycle = 36;  // dual time, kinds response and flutter: steps per cycle of the response
   int subiterations = 50;        // dual time: most pseudo-time iterations per physical step
   double subiteration_drop_orders =

@@ -225,6 +225,15 @@ std::vector<FieldSpec> make_case_fields() {
   f.push_back(number("numerics.steps_per_tbar", &Case::numerics, &NumericsSpec::steps_per_tbar, "steps",
                      between(4, 10000),
                      "Dual time: physical time steps per tbar (kind forced: per cycle of the motion)."));
+  f.push_back(number(
+      "numerics.time_order", &Case::numerics, &NumericsSpec::time_order, "", between(2, 3),
+      "Dual time: the order of the backward differentiation formula in physical time, flow and "
+      "structure: 2 (BDF2, A-stable) or 3 (BDF3, A(86 deg)-stable; its first two steps BDF1 and BDF2). "
+      "A forced motion's loads converge at third order with BDF3 (AGARD CT5 on the paper mesh: the "
+      "first-harmonic Cl within 0.03 % of the converged answer at 20 steps per cycle, BDF2 1.1 %), and "
+      "its frequency error is 0.02 % at 40 steps per cycle (BDF2 0.8 %); but it amplifies a free "
+      "oscillation by about as much per cycle as BDF2 damps it (0.6 % at 40 steps), so a growth rate "
+      "or a flutter speed is no better with it (docs/engine.md, Third-order time steps)."));
   f.push_back(
       number("numerics.min_steps_per_cycle", &Case::numerics, &NumericsSpec::min_steps_per_cycle, "steps",
              between(0, 1000),

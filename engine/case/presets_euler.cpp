@@ -33,9 +33,13 @@ std::vector<Preset> euler_presets() {
     c.motion.pitch_axis_x_over_c = 0.25;
     c.motion.reduced_frequency = 0.0814;
     c.motion.cycles = 3.0;
-    // Forced runs: steps per cycle (dual time). 80 keeps Cl and Cm amplitudes within 0.05 % of 160
-    // steps with a 6-order inner drop (docs/engine.md, the time-step study); 40 is 0.5 % off.
-    c.numerics.steps_per_tbar = 80;
+    // Forced runs: steps per cycle (dual time). BDF3 at 28 steps from U_n on every level keeps the
+    // first harmonics of Cl and Cm within 0.004 % and 0.16 % of the converged answer (160 steps, a
+    // 6-order inner drop), in 0.53 s per cycle on the paper mesh; BDF2 needed 80 steps, 0.82 s, for
+    // 0.06 % and 0.04 % (docs/engine.md, "Third-order time steps").
+    c.numerics.time_order = 3;
+    c.numerics.steps_per_tbar = 28;
+    c.numerics.subiteration_start = SubiterationStart::previous;
     p.push_back(
         {"agard_ct5",
          "AGARD CT5: NACA 0012 pitching about the quarter chord, M 0.755, alpha 0.016 + 2.51 sin(k s), "

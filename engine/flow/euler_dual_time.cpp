@@ -1,9 +1,12 @@
 // EulerSolver, unsteady runs in dual time (docs/engine.md, "Multigrid and dual-time convergence").
-// Dual time: BDF2 in physical time (BDF1 on the first step), 5-stage pseudo-time iterations with
-// local steps and smoothing; the physical-time term is treated point-implicitly in each stage:
+// Dual time: BDF2 in physical time (BDF1 on the first step), or BDF3 (SolverOptions::time_order;
+// BDF1, BDF2 on the first two), 5-stage pseudo-time iterations with local steps and smoothing; the
+// physical-time term is treated point-implicitly in each stage (BDF2's weights shown; BDF3's in
+// engine/core/bdf.hpp):
 //   U(k) = U(0) - a dtau* / V [R(U(k-1)) + (3/2 V U(0) - 2 V_n U_n + 1/2 V_n-1 U_n-1) / dt],
 //   dtau* = dtau / (1 + 3/2 a dtau / dt).
-// Face sweeps: 3/2 s(n -> n+1) - 1/2 s(n-1 -> n), each exact, so the BDF2 GCL holds. The
+// Face sweeps: 3/2 s(n -> n+1) - 1/2 s(n-1 -> n) (BDF3: 11/6, -7/6 and 1/3 s(n-2 -> n-1)), each
+// exact, so the scheme's GCL holds. The
 // iterations start from U_n, or (SolverOptions::dual_time_extrapolate, unless the last step stopped
 // short of its drop) from 2 U_n - U_n-1; either way the drop is measured from the left-hand side at
 // U_n on the step's first mesh, so both stop at the same residual and the better start needs fewer
@@ -25,10 +28,15 @@ InnerConvergence EulerSolver::step_dual_time(double dt, const InnerIterations& i
   const InnerConvergence convergence =
       dual_time_subiterations(dt, inner, on_sub, level, previous_step_reached_);
   previous_step_reached_ = convergence.reached;
+  if (options_.time_order >= 3 && history_ >= 1) {  // BDF3 keeps the level before the last
+    std::swap(x_prev2_, x_prev_);
+    std::swap(V_prev2_, V_prev_);
+    std::swap(U_prev2_, U_prev_);
+  }
   x_prev_ = std::move(level.x_n);
   V_prev_ = std::move(level.V_n);
   U_prev_ = std::move(level.U_n);
-  have_previous_ = true;
+  history_ = std::min(history_ + 1, options_.time_order >= 3 ? 2 : 1);
   x_ = std::move(level.x_new);
   V_ = std::move(level.V_new);
   pose_ = level.pose;
@@ -52,8 +60,9 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
                                                       const SubiterationCallback& on_sub,
                                                       DualTimeLevel& level, bool predict) {
   const std::size_t nn = U_.size();
-  const bool bdf2 = have_previous_;
-  const double c_new = bdf2 ? 1.5 : 1.0, c_n = bdf2 ? -2.0 : -1.0, c_prev = bdf2 ? 0.5 : 0.0;
+  const bool bdf2 = history_ >= 1, bdf3 = history_ >= 2;
+  const BdfWeights w = BdfWeights::of_order(history_ + 1);
+  const double c_new = w.c_new, c_n = w.c_n, c_prev = w.c_prev, c_prev2 = w.c_prev2;
   level.x_n = x_;
   level.V_n = V_;
   level.U_n = U_;
@@ -63,14 +72,22 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
   // The known part of the physical-time term.
   std::vector<Conserved> S(nn);
   for_nodes([&](std::size_t n0, std::size_t n1) {
-    for (std::size_t n = n0; n < n1; ++n)
-      for (int q = 0; q < 4; ++q)
-        S[n][q] = (c_n * V_n[n] * U_n[n][q] + (bdf2 ? c_prev * V_prev_[n] * U_prev_[n][q] : 0.0)) / dt;
+    if (bdf3)
+      for (std::size_t n = n0; n < n1; ++n)
+        for (int q = 0; q < 4; ++q)
+          S[n][q] = (c_n * V_n[n] * U_n[n][q] + c_prev * V_prev_[n] * U_prev_[n][q] +
+                     c_prev2 * V_prev2_[n] * U_prev2_[n][q]) /
+                    dt;
+    else
+      for (std::size_t n = n0; n < n1; ++n)
+        for (int q = 0; q < 4; ++q)
+          S[n][q] = (c_n * V_n[n] * U_n[n][q] + (bdf2 ? c_prev * V_prev_[n] * U_prev_[n][q] : 0.0)) / dt;
   });
-  mesh::FaceGeometry sweep_prev;
+  mesh::FaceGeometry sweep_prev, sweep_prev2;
   if (bdf2) sweep_prev = mesh::compute_face_motion(mesh_, topo_, x_prev_, x_n, dt);
+  if (bdf3) sweep_prev2 = mesh::compute_face_motion(mesh_, topo_, x_prev2_, x_prev_, dt);
   const bool multigrid = !coarse_.empty();
-  if (multigrid) coarse_.begin_step(bdf2 ? &x_prev_ : nullptr, x_n, dt, c_new, c_prev);
+  if (multigrid) coarse_.begin_step(bdf2 ? &x_prev_ : nullptr, bdf3 ? &x_prev2_ : nullptr, x_n, dt, w);
   // Start the pseudo-time iterations from the linear extrapolation of the last two levels (after a
   // step at its cap short of the drop, U_n may be poor, and its extrapolation worse).
   bool extrapolate = bdf2 && predict && options_.dual_time_extrapolate;
@@ -109,7 +126,7 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
                                  options_.parallel);
       std::swap(V_new, moving_.areas);
       std::swap(g, moving_.faces);
-      mesh::combine_bdf_sweeps(g, bdf2 ? &sweep_prev : nullptr, c_new, c_prev);
+      mesh::combine_bdf_sweeps(g, bdf2 ? &sweep_prev : nullptr, bdf3 ? &sweep_prev2 : nullptr, w);
       if (multigrid) coarse_.move_to(x_new);
       have_geometry = true;
     }

@@ -80,7 +80,7 @@ void EulerSolver::step_explicit(double dt, const StageCallback& on_stage) {
   }
   t_ += dt;
   static_geometry_ = mesh::compute_face_geometry(mesh_, topo_, x_);
-  have_previous_ = false;
+  history_ = 0;
   check_state("at t = " + std::to_string(t_) + " c/a_inf (explicit step)");
 }
 

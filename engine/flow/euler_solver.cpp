@@ -71,7 +71,7 @@ void EulerSolver::restore(const FlowSnapshot& s) {
 
 void EulerSolver::set_uniform_flow() {
   U_.assign(static_cast<std::size_t>(mesh_.n_nodes()), options_.freestream.state());
-  have_previous_ = false;
+  history_ = 0;
 }
 
 void EulerSolver::set_pose(const SectionPose& pose) {
@@ -79,7 +79,7 @@ void EulerSolver::set_pose(const SectionPose& pose) {
   x_ = deformer_.positions(pose);
   V_ = mesh::compute_dual_areas(mesh_, topo_, x_);
   static_geometry_ = mesh::compute_face_geometry(mesh_, topo_, x_);
-  have_previous_ = false;
+  history_ = 0;
   coarse_.set_positions(x_);
 }
 

@@ -69,6 +69,9 @@ struct SolverOptions {
   // from U_n's residual; euler_dual_time.cpp). Off here; the case's numerics.subiteration_start
   // (default extrapolated) sets it (docs/engine.md, "Multigrid and dual-time convergence").
   bool dual_time_extrapolate = false;
+  // Dual time: the order of the BDF in physical time, 2 or 3 (engine/core/bdf.hpp; the first steps
+  // from a start take the orders their levels allow, 1 then 2). The case's numerics.time_scheme.
+  int time_order = 2;
   // Steady iterations and the pseudo-time iterations of dual time: FAS multigrid (multigrid.hpp;
   // levels 1 = single grid).
   MultigridOptions multigrid;
@@ -281,15 +284,15 @@ class EulerSolver {
   std::vector<double> V_;               // current dual areas
   mesh::FaceGeometry static_geometry_;  // at x_, no motion (steady)
   std::vector<Conserved> U_;
-  // Dual time: the previous level.
-  bool have_previous_ = false;
+  // Dual time: how many earlier levels the next step's BDF has (0 after a start, at most 2).
+  int history_ = 0;
   // The last dual-time step's inner iterations reached their target (else the next does not extrapolate).
   bool previous_step_reached_ = true;
   // Dual time: the faces and areas of the mesh position before the last one (their arrays reused).
   mesh::MovingFaces moving_;
-  std::vector<Vec2> x_prev_;
-  std::vector<double> V_prev_;
-  std::vector<Conserved> U_prev_;
+  std::vector<Vec2> x_prev_, x_prev2_;  // the levels n-1 and (BDF3) n-2
+  std::vector<double> V_prev_, V_prev2_;
+  std::vector<Conserved> U_prev_, U_prev2_;
   // Scratch
   Residual res_;
   PseudoTimeScratch scratch_;

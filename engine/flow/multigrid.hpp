@@ -53,10 +53,11 @@ class CoarseLevels {
   /// Steady geometry: the fine nodes at positions x (no motion).
   void set_positions(const std::vector<Vec2>& x_fine);
   /// Dual-time geometry of one physical step from fine positions x_n (x_prev: the level before,
-  /// nullptr for BDF1) over dt; then move_to(x_new) for each new position of the step: sweeps
-  /// c_new s(n -> n+1) - c_prev s(n-1 -> n), normals and areas at x_new.
-  void begin_step(const std::vector<Vec2>* x_prev, const std::vector<Vec2>& x_n, double dt, double c_new,
-                  double c_prev);
+  /// nullptr for BDF1; x_prev2 the one before that, nullptr below BDF3) over dt; then
+  /// move_to(x_new) for each new position of the step: the BDF sweeps of `weights`
+  /// (mesh::combine_bdf_sweeps), normals and areas at x_new.
+  void begin_step(const std::vector<Vec2>* x_prev, const std::vector<Vec2>* x_prev2,
+                  const std::vector<Vec2>& x_n, double dt, const BdfWeights& weights);
   void move_to(const std::vector<Vec2>& x_new);
   /// The executor the levels' loops split over grid rows on (nullptr: serial; not owned).
   void set_parallel(ParallelRows* parallel);
@@ -94,9 +95,9 @@ class CoarseLevels {
     int finer_ni = 0, finer_nj = 0;
     std::vector<Vec2> x, x_n;  // positions (dual time: at the new level), at the old level
     std::vector<double> V;
-    mesh::FaceGeometry g, sweep_prev;  // faces; the sweeps of the step before (BDF2)
-    mesh::MovingFaces moving;          // dual time: the arrays g and V had before the last move
-    bool bdf2 = false;
+    mesh::FaceGeometry g, sweep_prev, sweep_prev2;  // faces; the sweeps of the two steps before (BDF2, 3)
+    mesh::MovingFaces moving;                       // dual time: the arrays g and V had before the last move
+    int history = 0;                                // the sweeps of how many earlier steps the BDF uses
     std::vector<Conserved> U, U_start, P, L, correction, delta;  // delta: U - U_start
     PseudoTimeScratch scratch;
   };
@@ -111,7 +112,8 @@ class CoarseLevels {
   // Per level l: the smoothing of its corrections on the next finer mesh (0: the fine mesh).
   std::vector<ResidualSmoothing> correction_smoothers_;
   struct Step {
-    double dt = 1.0, c_new = 0.0, c_prev = 0.0;
+    double dt = 1.0;
+    BdfWeights weights;
   } step_;
 };
 

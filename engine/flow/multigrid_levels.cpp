@@ -114,17 +114,21 @@ void CoarseLevels::set_positions(const std::vector<Vec2>& x_fine) {
   }
 }
 
-void CoarseLevels::begin_step(const std::vector<Vec2>* x_prev, const std::vector<Vec2>& x_n, double dt,
-                              double c_new, double c_prev) {
-  step_ = {dt, c_new, c_prev};
+void CoarseLevels::begin_step(const std::vector<Vec2>* x_prev, const std::vector<Vec2>* x_prev2,
+                              const std::vector<Vec2>& x_n, double dt, const BdfWeights& weights) {
+  step_ = {dt, weights};
   for (auto& c : levels_) {
     c->x_n = subset(x_n, c->finest_node);
+    c->history = 0;
     if (x_prev) {
-      c->sweep_prev =
-          mesh::compute_face_motion(c->mesh, c->topo, subset(*x_prev, c->finest_node), c->x_n, dt);
-      c->bdf2 = true;
-    } else {
-      c->bdf2 = false;
+      const std::vector<Vec2> x_prev_here = subset(*x_prev, c->finest_node);
+      c->sweep_prev = mesh::compute_face_motion(c->mesh, c->topo, x_prev_here, c->x_n, dt);
+      c->history = 1;
+      if (x_prev2) {
+        c->sweep_prev2 =
+            mesh::compute_face_motion(c->mesh, c->topo, subset(*x_prev2, c->finest_node), x_prev_here, dt);
+        c->history = 2;
+      }
     }
   }
 }
@@ -136,7 +140,8 @@ void CoarseLevels::move_to(const std::vector<Vec2>& x_new) {
                                parallel_);
     std::swap(c->V, c->moving.areas);  // the two sets of arrays take turns: nothing is allocated
     std::swap(c->g, c->moving.faces);
-    mesh::combine_bdf_sweeps(c->g, c->bdf2 ? &c->sweep_prev : nullptr, step_.c_new, step_.c_prev);
+    mesh::combine_bdf_sweeps(c->g, c->history >= 1 ? &c->sweep_prev : nullptr,
+                             c->history >= 2 ? &c->sweep_prev2 : nullptr, step_.weights);
   }
 }
 

@@ -312,14 +312,23 @@ std::vector<double> compute_dual_areas(const OMesh& m, const EdgeTopology& t, co
   return std::move(still.areas);
 }
 
-void combine_bdf_sweeps(FaceGeometry& faces, const FaceGeometry* previous, double c_new, double c_prev) {
-  auto combine = [&](std::vector<double>& sweep, const std::vector<double>* prev) {
-    for (std::size_t e = 0; e < sweep.size(); ++e)
-      sweep[e] = c_new * sweep[e] - (prev ? c_prev * (*prev)[e] : 0.0);
+void combine_bdf_sweeps(FaceGeometry& faces, const FaceGeometry* previous, const FaceGeometry* previous2,
+                        const BdfWeights& w) {
+  auto combine = [&](std::vector<double>& sweep, const std::vector<double>* prev,
+                     const std::vector<double>* prev2) {
+    if (prev2)
+      for (std::size_t e = 0; e < sweep.size(); ++e)
+        sweep[e] = w.c_new * sweep[e] + w.sweep_prev * (*prev)[e] + w.sweep_prev2 * (*prev2)[e];
+    else
+      for (std::size_t e = 0; e < sweep.size(); ++e)
+        sweep[e] = w.c_new * sweep[e] - (prev ? -w.sweep_prev * (*prev)[e] : 0.0);  // BDF1-2's form
   };
-  combine(faces.edge_sweep, previous ? &previous->edge_sweep : nullptr);
-  combine(faces.wall_sweep, previous ? &previous->wall_sweep : nullptr);
-  combine(faces.far_sweep, previous ? &previous->far_sweep : nullptr);
+  const bool bdf3 = previous && previous2;
+  combine(faces.edge_sweep, previous ? &previous->edge_sweep : nullptr,
+          bdf3 ? &previous2->edge_sweep : nullptr);
+  combine(faces.wall_sweep, previous ? &previous->wall_sweep : nullptr,
+          bdf3 ? &previous2->wall_sweep : nullptr);
+  combine(faces.far_sweep, previous ? &previous->far_sweep : nullptr, bdf3 ? &previous2->far_sweep : nullptr);
 }
 
 }  // namespace flutterlab::mesh

@@ -15,6 +15,7 @@
 // normals and sweeps, so a uniform flow stays uniform on any moving mesh to round-off.
 #include <vector>
 
+#include "engine/core/bdf.hpp"
 #include "engine/core/parallel_rows.hpp"
 #include "engine/core/types.hpp"
 #include "engine/mesh/o_mesh.hpp"
@@ -68,9 +69,12 @@ MovingFaces compute_moving_faces(const OMesh& mesh, const EdgeTopology& topo, co
 void compute_moving_faces(const OMesh& mesh, const EdgeTopology& topo, const std::vector<Vec2>& x0,
                           const std::vector<Vec2>& x1, double dt, NormalsAt normals_at, MovingFaces& out,
                           ParallelRows* parallel = nullptr);
-/// The BDF sweeps of a dual-time step, in place: s = c_new s(n -> n+1) - c_prev s(n-1 -> n) for
-/// every face (`previous` null: BDF1, s = c_new s(n -> n+1)); the GCL of BDF2 holds with these.
-void combine_bdf_sweeps(FaceGeometry& faces, const FaceGeometry* previous, double c_new, double c_prev);
+/// The BDF sweeps of a dual-time step, in place (engine/core/bdf.hpp): for every face
+///   s = c_new s(n -> n+1) + sweep_prev s(n-1 -> n) + sweep_prev2 s(n-2 -> n-1),
+/// `previous` the sweeps s(n-1 -> n) (null for BDF1), `previous2` s(n-2 -> n-1) (null below
+/// BDF3); the GCL of the scheme holds with these.
+void combine_bdf_sweeps(FaceGeometry& faces, const FaceGeometry* previous, const FaceGeometry* previous2,
+                        const BdfWeights& w);
 /// Median-dual areas at positions x.
 std::vector<double> compute_dual_areas(const OMesh& mesh, const EdgeTopology& topo,
                                        const std::vector<Vec2>& x);

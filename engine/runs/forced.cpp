@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <string>
 
+#include "engine/analysis/first_harmonic.hpp"
 #include "engine/simulation/euler_setup.hpp"
 #include "engine/simulation/inner_convergence.hpp"
 
@@ -99,7 +101,8 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
     }
   }
 
-  // 4. Summary: loop extremes of the last cycle; periodicity against the cycle before.
+  // 4. Summary: loop extremes and first harmonics of the last cycle; periodicity against the cycle
+  //    before.
   const std::size_t n = cl_all.size(), per = static_cast<std::size_t>(steps_per_cycle);
   const std::size_t first_last = n > per ? n - per - 1 : 0;
   auto extremes = [&](const std::vector<double>& v, double& lo, double& hi) {
@@ -115,6 +118,18 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
     for (std::size_t k = first_last; k < n; ++k)
       worst = std::max(worst, std::abs(cl_all[k] - cl_all[k - per]));
     periodicity = worst / std::max(1e-12, 0.5 * (cl_hi - cl_lo));
+  }
+  // The first harmonics of the last cycle against sin(2 pi tbar), the motion's: from every step, so
+  // they do not depend on where the steps fall on the peaks as the extremes do.
+  if (n > per) {
+    std::vector<double> tbar_all(n);
+    for (std::size_t k = 0; k < n; ++k) tbar_all[k] = static_cast<double>(k) / steps_per_cycle;
+    const std::complex<double> hl = analysis::first_harmonic(tbar_all, cl_all);
+    const std::complex<double> hm = analysis::first_harmonic(tbar_all, cm_all);
+    r.cl_harmonic_amplitude = std::abs(hl);
+    r.cl_harmonic_phase_deg = std::arg(hl) * rad_to_deg;
+    r.cm_harmonic_amplitude = std::abs(hm);
+    r.cm_harmonic_phase_deg = std::arg(hm) * rad_to_deg;
   }
   r.cl_max = cl_hi;
   r.cl_min = cl_lo;

@@ -92,15 +92,18 @@ ResponseResult simulate_response(const Case& c, const RunControl& control, Stead
       const int steps = run_case.numerics.steps_per_tbar;
       const std::optional<double> f = fitted_frequency_ratio(run->history());
       const std::optional<int> needed =
-          f ? analysis::steps_per_tbar_to_resolve(*f, steps, c.numerics.min_steps_per_cycle) : std::nullopt;
+          f ? analysis::steps_per_tbar_to_resolve(*f, steps, c.numerics.min_steps_per_cycle,
+                                                  c.numerics.time_order)
+            : std::nullopt;
       if (!needed || steps >= most_steps) break;
       const int next = std::min(*needed, most_steps);
       refinement_notes.push_back(
           "numerics.min_steps_per_cycle: at " + std::to_string(steps) +
           " steps per tbar the response's frequency ratio " + format_figure(*f, 3) + " left " +
           format_figure(steps / *f, 1) + " steps per cycle (fewer than " +
-          std::to_string(c.numerics.min_steps_per_cycle) + "; BDF2 puts the frequency about " +
-          format_figure(100.0 * analysis::bdf2_frequency_error(steps / *f), 1) +
+          std::to_string(c.numerics.min_steps_per_cycle) + "; BDF" + std::to_string(c.numerics.time_order) +
+          " puts the frequency about " +
+          format_figure(100.0 * analysis::bdf_frequency_error(c.numerics.time_order, steps / *f), 1) +
           " % low there): run again from the start at " + std::to_string(next) + " steps per tbar");
       run_case.numerics.steps_per_tbar = next;
       shown += share * (1.0 - shown);
@@ -147,14 +150,15 @@ ResponseResult simulate_response(const Case& c, const RunControl& control, Stead
       *r.damping.frequency_ratio > 0.0) {
     const double per_cycle = r.steps_per_tbar / *r.damping.frequency_ratio;
     if (per_cycle < c.numerics.min_steps_per_cycle)
-      r.notes.push_back("The response's frequency ratio " + format_figure(*r.damping.frequency_ratio, 3) +
-                        " leaves " + format_figure(per_cycle, 1) + " time steps per cycle at " +
-                        format_figure(r.steps_per_tbar, 0) +
-                        " steps per tbar, fewer than "
-                        "numerics.min_steps_per_cycle " +
-                        std::to_string(c.numerics.min_steps_per_cycle) + " (BDF2's frequency about " +
-                        format_figure(100.0 * analysis::bdf2_frequency_error(per_cycle), 1) +
-                        " % low): raise numerics.steps_per_tbar.");
+      r.notes.push_back(
+          "The response's frequency ratio " + format_figure(*r.damping.frequency_ratio, 3) + " leaves " +
+          format_figure(per_cycle, 1) + " time steps per cycle at " + format_figure(r.steps_per_tbar, 0) +
+          " steps per tbar, fewer than "
+          "numerics.min_steps_per_cycle " +
+          std::to_string(c.numerics.min_steps_per_cycle) + " (BDF" + std::to_string(c.numerics.time_order) +
+          "'s frequency about " +
+          format_figure(100.0 * analysis::bdf_frequency_error(c.numerics.time_order, per_cycle), 1) +
+          " % low): raise numerics.steps_per_tbar.");
   }
   return r;
 }

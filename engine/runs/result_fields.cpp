@@ -157,6 +157,10 @@ void forced_fields(V& v, R& r) {
   v("cl_min", r.cl_min);
   v("cm_max", r.cm_max);
   v("cm_min", r.cm_min);
+  v("cl_harmonic_amplitude", r.cl_harmonic_amplitude);
+  v("cl_harmonic_phase_deg", r.cl_harmonic_phase_deg);
+  v("cm_harmonic_amplitude", r.cm_harmonic_amplitude);
+  v("cm_harmonic_phase_deg", r.cm_harmonic_phase_deg);
   v("cycles_run", r.cycles_run);
   v("periodicity", r.periodicity);
   v("steps_per_cycle", r.steps_per_cycle);

@@ -6,6 +6,7 @@
 // figure is one a run has only sometimes (null or absent in JSON as result_fields.cpp says).
 // Kind aero_rom's result is simulation::AeroRomResult (engine/simulation/aero_rom_run.hpp), beside
 // the identification that the euler_rom plant runs.
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -26,9 +27,14 @@ struct SteadyResult : simulation::RunOutputs {
   double mesh_nodes = 0.0;
 };
 
-/// Kind forced: the loop extremes of the last cycle of a prescribed motion.
+/// Kind forced: the loop extremes and first harmonics of the last cycle of a prescribed motion.
 struct ForcedResult : simulation::RunOutputs {
   double cl_max = 0.0, cl_min = 0.0, cm_max = 0.0, cm_min = 0.0;
+  // Against sin(2 pi tbar), the motion's; NaN with less than one cycle.
+  double cl_harmonic_amplitude = std::numeric_limits<double>::quiet_NaN();
+  double cl_harmonic_phase_deg = std::numeric_limits<double>::quiet_NaN();
+  double cm_harmonic_amplitude = std::numeric_limits<double>::quiet_NaN();
+  double cm_harmonic_phase_deg = std::numeric_limits<double>::quiet_NaN();
   double cycles_run = 0.0;
   double periodicity = 0.0;  // NaN with two cycles or fewer
   double steps_per_cycle = 0.0, time_step = 0.0;

@@ -30,7 +30,8 @@ class EulerAeroModel final : public AerodynamicModel {
         tally_(inner_),
         // dt (c / a_inf) = dtau / omega_alpha, omega_alpha = 2 M / Ubar.
         t_per_tau_(c.speed.ubar / (2.0 * c.flow.mach)),
-        mach_(c.flow.mach) {
+        mach_(c.flow.mach),
+        time_order_(c.numerics.time_order) {
     if (!(c.flow.mach > 0.0)) throw InvalidInput("flow.mach", "the Euler coupling needs a Mach number > 0");
     if (!(c.speed.ubar > 0.0))
       throw InvalidInput("speed.ubar", "the Euler coupling needs a reduced speed > 0");
@@ -66,7 +67,8 @@ class EulerAeroModel final : public AerodynamicModel {
     }
     state_ = state;
     previous_ = state;
-    have_previous_ = false;
+    previous2_ = state;
+    history_ = 0;
     steps_ = 0;
     flap_now_ = {state.q(2), section_.flap_mode() == FlapMode::spring_driven ? 0.0 : state.q_rate(2), 0.0};
     loads_ = coefficients(solver_.loads());
@@ -162,13 +164,15 @@ class EulerAeroModel final : public AerodynamicModel {
     state_.q_accel = section_.accelerations(state_, section_.generalized_load(loads_), flap);
   }
 
-  // An impulsive change of the velocities: BDF2's previous level is shifted as if the new
-  // velocity had held over the last step (q^{n-1} -= dtau delta, q'^{n-1} += delta), so the
+  // An impulsive change of the velocities: the BDF's previous levels are shifted as if the new
+  // velocity had held over the last steps (q^{n-k} -= k dtau delta, q'^{n-k} += delta), so the
   // jump enters neither the next step's q'' nor its displacement.
   void velocity_jump(const Eigen::Vector3d& delta) {
     state_.q_rate += delta;
     previous_.q_rate += delta;
     previous_.q -= last_dtau_ * delta;
+    previous2_.q_rate += delta;
+    previous2_.q -= 2.0 * last_dtau_ * delta;
   }
 
   // A driven flap's rate jump: the free coordinates' generalized momentum rows of M q' stay
@@ -196,7 +200,7 @@ class EulerAeroModel final : public AerodynamicModel {
       return pose_of(stage);
     });
     state_ = stage;  // the last stage (alpha = 1) is the new level; q'' is set from the new loads
-    have_previous_ = false;
+    history_ = 0;
   }
 
   void step_dual_time(double dtau, const structure::FlapTrajectory* flap) {
@@ -212,14 +216,18 @@ class EulerAeroModel final : public AerodynamicModel {
     tally_.add(solver_.step_dual_time(dtau * t_per_tau_, inner_, [&](const flow::SubiterationInfo& info) {
       const Eigen::Vector3d load = section_.generalized_load(coefficients(info.loads));
       predictor.q_about = iterate_coordinates(info.origin, state_, previous_, next);
-      next = have_previous_
+      // The flow's order at this step (EulerSolver: BDF1, BDF2, then numerics.time_order).
+      next = history_ >= 2
+                 ? section_.bdf3_step(state_, previous_, previous2_, load, dtau, flap_new, &predictor)
+             : history_ == 1
                  ? section_.bdf2_step(state_, previous_, load, dtau, flap_new, &predictor)
                  : section_.bdf2_step(state_, state_, load, 1.5 * dtau, flap_new, &predictor);  // BDF1
       return pose_of(next);
     }));
+    previous2_ = previous_;
     previous_ = state_;
     state_ = next;
-    have_previous_ = true;
+    history_ = std::min(history_ + 1, time_order_ >= 3 ? 2 : 1);
     last_dtau_ = dtau;
   }
 
@@ -260,8 +268,9 @@ class EulerAeroModel final : public AerodynamicModel {
   flow::SteadyResult start_convergence_ = converged_start();
   double stable_dtau_ = 0.0;
 
-  SectionState state_, previous_;
-  bool have_previous_ = false;
+  SectionState state_, previous_, previous2_;  // the levels n, n-1 and (BDF3) n-2
+  int history_ = 0;                            // earlier levels the next step's BDF has (at most 2)
+  int time_order_ = 2;                         // numerics.time_order
   double last_dtau_ = 0.0;
   structure::FlapMotion flap_now_;
   structure::AeroCoefficients loads_;

@@ -39,6 +39,7 @@ flow::SolverOptions euler_solver_options(const Case& c, double pitch_axis_x, con
   o.pitch_axis_x = pitch_axis_x;
   o.hinge_x = hinge_x_over_c(c);
   o.dual_time_extrapolate = c.numerics.subiteration_start == SubiterationStart::extrapolated;
+  o.time_order = c.numerics.time_order;
   o.multigrid.dual_time_levels = dual_time_multigrid_levels(c.numerics);
   o.parallel = c.numerics.threads == 1 ? nullptr : control.parallel;
   return o;

@@ -19,6 +19,15 @@ const std::vector<SummaryField>& summary_fields() {
       {"cl_min", "", "smallest lift coefficient over the last cycle"},
       {"cm_max", "", "largest moment coefficient about the elastic axis over the last cycle"},
       {"cm_min", "", "smallest moment coefficient about the elastic axis over the last cycle"},
+      {"cl_harmonic_amplitude", "",
+       "amplitude of the first harmonic of Cl over the last cycle, from every time step (not the "
+       "extremes' half range, which depends on where the steps fall; null under one cycle)"},
+      {"cl_harmonic_phase_deg", "deg",
+       "phase of that harmonic against the motion's sin(2 pi tbar), a lead positive (Cl lags pitch: "
+       "negative)"},
+      {"cm_harmonic_amplitude", "",
+       "amplitude of the first harmonic of Cm about the pitch axis over the last cycle"},
+      {"cm_harmonic_phase_deg", "deg", "phase of Cm's first harmonic against the motion, a lead positive"},
       {"cycles_run", "cycles", "cycles of the prescribed motion computed"},
       {"periodicity", "",
        "largest change of Cl from one cycle to the next over the last cycle, relative to the Cl "

@@ -73,11 +73,30 @@ class SectionDynamics {
                          double dtau, const FlapMotion* flap_next = nullptr,
                          const LoadPredictor* predictor = nullptr) const;
 
+  /// The same with BDF3 (numerics.time_order 3; engine/core/bdf.hpp),
+  ///   (11 x^{n+1} - 18 x^n + 9 x^{n-1} - 2 x^{n-2}) / (6 dtau) = f(x^{n+1}, load);
+  /// q_accel of the result is the BDF3 derivative of q'.
+  SectionState bdf3_step(const SectionState& now, const SectionState& previous, const SectionState& previous2,
+                         const Eigen::Vector3d& load, double dtau, const FlapMotion* flap_next = nullptr,
+                         const LoadPredictor* predictor = nullptr) const;
+
   /// Kinetic and strain energy over m b^2 omega_alpha^2: q'^T M q' / 2 and q^T K q / 2.
   double kinetic_energy(const SectionState& s) const;
   double strain_energy(const SectionState& s) const;
 
  private:
+  // The BDF steps' system: K and the load with the spring-driven flap's anchor and the predictor.
+  struct Predicted {
+    Mat3 K;
+    Eigen::Vector3d Q;
+  };
+  Predicted predicted(const Eigen::Vector3d& load, const FlapMotion* flap_next,
+                      const LoadPredictor* predictor) const;
+  // The new level from the momentum rows A v = rhs (driven flap: v(2) given) and
+  // q = (rate_weight v + qh) / q_weight.
+  SectionState bdf_level(const Mat3& A, const Eigen::Vector3d& rhs, double rate_weight,
+                         const Eigen::Vector3d& qh, double q_weight, const FlapMotion* flap_next) const;
+
   SectionParameters parameters_;
   double ubar_;
   FlapMode flap_mode_;

@@ -128,27 +128,32 @@ TEST(Multigrid, ACycleChangesNothingOnceTheFineLevelIsConverged) {
   EXPECT_LT(change, 1e-9);
 }
 
-// Geometric conservation on every level: the coarse levels' moving faces keep a uniform flow.
+// Geometric conservation on every level: the coarse levels' moving faces keep a uniform flow, with
+// BDF2 and BDF3 (SolverOptions::time_order), on a single grid and on three levels.
 TEST(Multigrid, UniformFlowStaysUniformOnAMovingMeshInDualTime) {
-  SolverOptions o = options(0.7, 2.0, 3);
-  o.inner = InnerBoundary::farfield;
-  EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), o);
-  auto wobble = [](double t) {
-    SectionPose p;
-    p.alpha = 3.0 * deg_to_rad * std::sin(0.3 * t);
-    p.xi = 0.05 * std::sin(0.2 * t + 1.0);
-    p.beta = 5.0 * deg_to_rad * std::sin(0.5 * t + 0.3);
-    return p;
-  };
-  s.set_pose(wobble(0.0));
-  for (int step = 1; step <= 12; ++step)
-    s.step_dual_time(0.5, InnerIterations{5, 0.0},
-                     [&](const SubiterationInfo& si) { return wobble(si.t_new); });
-  const Conserved u = o.freestream.state();
-  double worst = 0.0;
-  for (const Conserved& U : s.state())
-    for (int q = 0; q < 4; ++q) worst = std::max(worst, std::abs(U[q] - u[q]));
-  EXPECT_LT(worst, 1e-12);
+  for (int levels : {1, 3})
+    for (int order : {2, 3}) {
+      SolverOptions o = options(0.7, 2.0, levels);
+      o.inner = InnerBoundary::farfield;
+      o.time_order = order;
+      EulerSolver s(naca0012, mesh::o_mesh_preset("coarse"), o);
+      auto wobble = [](double t) {
+        SectionPose p;
+        p.alpha = 3.0 * deg_to_rad * std::sin(0.3 * t);
+        p.xi = 0.05 * std::sin(0.2 * t + 1.0);
+        p.beta = 5.0 * deg_to_rad * std::sin(0.5 * t + 0.3);
+        return p;
+      };
+      s.set_pose(wobble(0.0));
+      for (int step = 1; step <= 12; ++step)
+        s.step_dual_time(0.5, InnerIterations{5, 0.0},
+                         [&](const SubiterationInfo& si) { return wobble(si.t_new); });
+      const Conserved u = o.freestream.state();
+      double worst = 0.0;
+      for (const Conserved& U : s.state())
+        for (int q = 0; q < 4; ++q) worst = std::max(worst, std::abs(U[q] - u[q]));
+      EXPECT_LT(worst, 1e-12) << levels << " levels, BDF" << order;
+    }
 }
 
 // The CT5 motion on the coarse mesh in dual time, 24 steps per cycle, `steps` steps from the

@@ -73,5 +73,34 @@ TEST(TimeResolutionRun, AResolvedResponseIsTheSameToTheBit) {
   EXPECT_EQ(checked.notes, unchecked.notes);
 }
 
+TEST(TimeResolutionRun, Bdf3PutsTheCoupledFrequencyWhereBdf2NeedsTwiceTheSteps) {
+  // numerics.time_order 3 in the coupled run (flow and structure): the 64A006 above flutter on the
+  // coarse mesh (Ubar 3, 8 tbar from the preset's 1 deg), its fitted frequency at 20 steps per tbar
+  // (38 per cycle) against the run at 160 with either scheme. Measured: BDF2 -0.85 % at 20 and
+  // -0.17 % at 40, BDF3 +0.03 % at 20 (the scheme's own error at 38 per cycle: BDF2 0.9 %, BDF3
+  // 0.02 %).
+  simulation::Case c = simulation::find_preset("open_loop_64a006")->value;
+  c.flow.aero_model = simulation::AeroModel::euler;
+  c.mesh.preset = "coarse";
+  c.speed.ubar = 3.0;
+  c.timeline.tbar_end = 8.0;
+  c.numerics.min_steps_per_cycle = 0;
+  auto frequency = [&](int order, int steps) {
+    simulation::Case k = c;
+    k.numerics.time_order = order;
+    k.numerics.steps_per_tbar = steps;
+    const ResponseResult r = run_response(k, RunControl{});
+    EXPECT_EQ(r.steps_per_tbar, steps);
+    EXPECT_NEAR(r.history->tbar.back(), c.timeline.tbar_end, 1e-6) << "the whole record";
+    return r.damping.frequency_ratio.value();
+  };
+  const double f3 = frequency(3, 160), f2 = frequency(2, 160);
+  EXPECT_NEAR(f2 / f3, 1.0, 2e-4) << "both schemes resolved at 160";
+  const double e2_20 = frequency(2, 20) / f3 - 1.0, e2_40 = frequency(2, 40) / f3 - 1.0;
+  const double e3_20 = frequency(3, 20) / f3 - 1.0;
+  EXPECT_LT(e2_20, -0.005) << "BDF2 puts it low by about its scheme's error";
+  EXPECT_LT(std::abs(e3_20), 0.5 * std::abs(e2_40));
+}
+
 }  // namespace
 }  // namespace flutterlab::runs

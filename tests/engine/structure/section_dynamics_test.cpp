@@ -37,6 +37,18 @@ st::SectionState run_bdf2(const st::SectionDynamics& d, double dtau, double tau_
   }
   return now;
 }
+st::SectionState run_bdf3(const st::SectionDynamics& d, double dtau, double tau_end,
+                          const st::SectionState& exact1, const st::SectionState& exact2) {
+  st::SectionState prev2 = start_state(), prev = exact1, now = exact2;  // from the exact first two steps
+  const int n = static_cast<int>(std::lround(tau_end / dtau));
+  for (int i = 2; i < n; ++i) {
+    const st::SectionState next = d.bdf3_step(now, prev, prev2, Eigen::Vector3d::Zero(), dtau);
+    prev2 = prev;
+    prev = now;
+    now = next;
+  }
+  return now;
+}
 }  // namespace
 
 TEST(SectionDynamics, StageFormWithClassicalCoefficientsIsFourthOrder) {
@@ -68,6 +80,50 @@ TEST(SectionDynamics, Bdf2IsSecondOrder) {
     return (run_bdf2(d, T / n, T, first).q - ref.q).norm();
   };
   EXPECT_NEAR(std::log2(err(400) / err(800)), 2.0, 0.2);
+}
+
+TEST(SectionDynamics, Bdf3IsThirdOrder) {
+  const st::SectionDynamics d(st::SectionParameters{}, 1.0, st::FlapMode::free);
+  const std::vector<double> rk4 = {1.0 / 4, 1.0 / 3, 1.0 / 2, 1.0};
+  const double T = 4 * pi;
+  const st::SectionState ref = run_stages(d, rk4, T / 6400, T);
+  auto err = [&](int n) {
+    const st::SectionState first = run_stages(d, rk4, T / n / 64, T / n);
+    const st::SectionState second = run_stages(d, rk4, T / n / 64, 2 * T / n);
+    return (run_bdf3(d, T / n, T, first, second).q - ref.q).norm();
+  };
+  // Third order once the fourth-order phase error has fallen below the amplitude's (ratios 13, 11,
+  // 9.8, 8.9 from 100 steps a period on).
+  EXPECT_NEAR(std::log2(err(800) / err(1600)), 3.0, 0.2);
+  // At a step where BDF2 is 1 % off, BDF3 is far closer.
+  const st::SectionState first = run_stages(d, rk4, T / 200 / 64, T / 200);
+  EXPECT_LT(err(200), 0.1 * (run_bdf2(d, T / 200, T, first).q - ref.q).norm());
+}
+
+TEST(SectionDynamics, Bdf3ReducesToTheDrivenFlapsMotionAndItsDerivative) {
+  // A driven flap: q(2) and q'(2) are the prescribed motion, q''(2) its acceleration; the free rows
+  // see the flap's inertia through M.
+  const st::SectionDynamics d(st::SectionParameters{}, 1.0, st::FlapMode::driven);
+  st::SectionState s0 = start_state(), s1 = s0, s2 = s0;
+  const st::FlapMotion flap{0.02, 0.1, -0.3};
+  const st::SectionState next = d.bdf3_step(s2, s1, s0, Eigen::Vector3d::Zero(), 0.01, &flap);
+  EXPECT_EQ(next.q(2), flap.beta);
+  EXPECT_EQ(next.q_rate(2), flap.beta_rate);
+  EXPECT_EQ(next.q_accel(2), flap.beta_accel);
+  // The free rows satisfy BDF3's momentum equation with the flap's motion in them:
+  // M (11 v - 18 v^n + 9 v^n-1 - 2 v^n-2) / (6 dtau) + C v + K q = 0 (no load).
+  s0.q_rate << 0.01, -0.02, 0.0;
+  s1.q_rate << 0.015, -0.01, 0.05;
+  s2.q_rate << 0.02, 0.0, 0.08;
+  s1.q(2) = 0.005, s2.q(2) = 0.012;
+  const double h = 0.01;
+  const st::SectionState n2 = d.bdf3_step(s2, s1, s0, Eigen::Vector3d::Zero(), h, &flap);
+  const Eigen::Vector3d accel =
+      (11.0 * n2.q_rate - 18.0 * s2.q_rate + 9.0 * s1.q_rate - 2.0 * s0.q_rate) / (6.0 * h);
+  const Eigen::Vector3d rows = d.M() * accel + d.C() * n2.q_rate + d.K() * n2.q;
+  EXPECT_LT(rows.head<2>().norm(), 1e-10 * (d.K() * n2.q).norm());
+  const Eigen::Vector3d displacement = (11.0 * n2.q - 18.0 * s2.q + 9.0 * s1.q - 2.0 * s0.q) / (6.0 * h);
+  EXPECT_LT((displacement - n2.q_rate).head<2>().norm(), 1e-12);  // q' is BDF3's derivative of q
 }
 
 TEST(SectionDynamics, DrivenFlapStagesFollowThePrescribedMotion) {
