@@ -32,11 +32,14 @@ std::vector<Preset> euler_presets() {
     c.motion.pitch_amplitude_deg = 2.51;
     c.motion.pitch_axis_x_over_c = 0.25;
     c.motion.reduced_frequency = 0.0814;
-    c.motion.cycles = 3.0;
+    // Five cycles: the start's transient has decayed (the first harmonic of Cl per cycle on the
+    // paper mesh: 0.3699, 0.3726, 0.3722, 0.3717, 0.3718, 0.3719 for cycles 2-7; docs/engine.md,
+    // "Third-order time steps").
+    c.motion.cycles = 5.0;
     // Forced runs: steps per cycle (dual time). BDF3 at 28 steps from U_n on every level keeps the
-    // first harmonics of Cl and Cm within 0.004 % and 0.16 % of the converged answer (160 steps, a
+    // first harmonics of Cl and Cm within 0.002 % and 0.17 % of the converged answer (160 steps, a
     // 6-order inner drop), in 0.53 s per cycle on the paper mesh; BDF2 needed 80 steps, 0.82 s, for
-    // 0.06 % and 0.04 % (docs/engine.md, "Third-order time steps").
+    // 0.07 % and 0.04 % (docs/engine.md, "Third-order time steps").
     c.numerics.time_order = 3;
     c.numerics.steps_per_tbar = 28;
     c.numerics.subiteration_start = SubiterationStart::previous;
