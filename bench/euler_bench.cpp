@@ -3,8 +3,9 @@
 //   2. iterations and wall time to a 6-order density-residual drop on the paper mesh, single grid
 //      against multigrid (M 0.80, 0.50, 0.85), and the fine mesh with multigrid;
 //   3. AGARD CT5 wall time per cycle on the paper mesh, dual time (128 steps x 30 single-grid
-//      iterations against multigrid iterations to a residual drop, with the loads' amplitudes) and
-//      explicit (measured over a part of the cycle, scaled to the whole cycle).
+//      iterations against multigrid iterations to a residual drop, BDF2 and, as the agard_ct5
+//      preset, BDF3 at 28 steps; with the loads' amplitudes and first harmonics) and explicit
+//      (measured over a part of the cycle, scaled to the whole cycle).
 // Usage: bench_euler_bench [--runs N] [--cpu]
 #include <algorithm>
 #include <chrono>
@@ -15,6 +16,7 @@
 #include <ctime>
 #include <vector>
 
+#include "engine/analysis/first_harmonic.hpp"
 #include "engine/flow/euler_solver.hpp"
 
 using namespace flutterlab;
@@ -147,20 +149,25 @@ int main(int argc, char** argv) {
     const char* name;
     int levels, steps;
     flow::InnerIterations inner;
+    int time_order = 2;
     std::vector<double> wall;
-    double cl_amp = 0, cm_amp = 0, iterations = 0, drop_min = 0;
+    double cl_amp = 0, cm_amp = 0, cl_harmonic = 0, cm_harmonic = 0, iterations = 0, drop_min = 0;
   };
-  std::vector<Dual> dual = {{"single grid, 128 steps x 30 iterations", 1, 128, {30, 0.0}, {}},
-                            {"multigrid, 40 steps, drop 2 orders", 4, 40, {50, 2.0}, {}},
-                            {"multigrid, 40 steps, drop 3 orders", 4, 40, {50, 3.0}, {}}};
+  std::vector<Dual> dual = {{"single grid, 128 steps x 30 iterations", 1, 128, {30, 0.0}, 2, {}},
+                            {"multigrid, 40 steps, drop 2 orders", 4, 40, {50, 2.0}, 2, {}},
+                            {"multigrid, 40 steps, drop 3 orders", 4, 40, {50, 3.0}, 2, {}},
+                            {"multigrid, BDF3, 28 steps, drop 2 orders (agard_ct5)", 4, 28, {50, 2.0}, 3, {}},
+                            {"multigrid, BDF3, 28 steps, drop 3 orders", 4, 28, {50, 3.0}, 3, {}}};
   for (int r = 0; r < std::max(1, runs / 2); ++r)
     for (Dual& d : dual) {
       flow::SolverOptions od = o;
       od.multigrid.levels = d.levels;
+      od.time_order = d.time_order;
       flow::EulerSolver s(naca0012, paper, od);
       s.copy_flow_from(start);
       const double dt = period / d.steps;
       double lo = 1e9, hi = -1e9, mlo = 1e9, mhi = -1e9, its = 0, dmin = 1e9;
+      std::vector<double> tbar, cl, cm;  // the second cycle, for its first harmonics
       const Timer t0;
       for (int n = 1; n <= 2 * d.steps; ++n) {
         const mesh::SectionPose target = ct5_pose(n * dt);
@@ -169,6 +176,9 @@ int main(int argc, char** argv) {
         its += ic.iterations;
         dmin = std::min(dmin, ic.drop_orders);
         if (n > d.steps) {
+          tbar.push_back(static_cast<double>(n) / d.steps);
+          cl.push_back(s.loads().cl);
+          cm.push_back(s.loads().cm_quarter);
           lo = std::min(lo, s.loads().cl), hi = std::max(hi, s.loads().cl);
           mlo = std::min(mlo, s.loads().cm_quarter), mhi = std::max(mhi, s.loads().cm_quarter);
         }
@@ -176,14 +186,18 @@ int main(int argc, char** argv) {
       d.wall.push_back(seconds_since(t0) / 2.0);
       d.cl_amp = 0.5 * (hi - lo);
       d.cm_amp = 0.5 * (mhi - mlo);
+      d.cl_harmonic = std::abs(analysis::first_harmonic(tbar, cl));
+      d.cm_harmonic = std::abs(analysis::first_harmonic(tbar, cm));
       d.iterations = its / (2.0 * d.steps);
       d.drop_min = dmin;
     }
   for (const Dual& d : dual)
     std::printf(
         "CT5 dual time, paper mesh, %s: %.2f s per cycle, %.1f iterations per step, smallest drop %.2f "
-        "orders, cycle 2 Cl amplitude %.5f Cm amplitude %.5f (median of %zu)\n",
-        d.name, median(d.wall), d.iterations, d.drop_min, d.cl_amp, d.cm_amp, d.wall.size());
+        "orders, cycle 2 Cl amplitude %.5f Cm amplitude %.5f (half the samples' range), first harmonics Cl "
+        "%.6f Cm %.6f (median of %zu)\n",
+        d.name, median(d.wall), d.iterations, d.drop_min, d.cl_amp, d.cm_amp, d.cl_harmonic, d.cm_harmonic,
+        d.wall.size());
   std::vector<double> explicit_cycle;
   long steps_per_cycle = 0;
   for (int r = 0; r < std::max(1, runs / 2); ++r) {
