@@ -1833,7 +1833,7 @@ components:
               description: "Dual time: the order of the backward differentiation formula in physical time, flow and
                 structure: 2 (BDF2, A-stable) or 3 (BDF3, A(86 deg)-stable; its first two steps BDF1 and
                 BDF2). A forced motion's loads converge at third order with BDF3 (AGARD CT5 on the paper mesh:
-                the first-harmonic Cl within 0.03 % of the converged answer at 20 steps per cycle, BDF2 1.1
+                the first-harmonic Cl within 0.02 % of the converged answer at 20 steps per cycle, BDF2 1.15
                 %), and its frequency error is 0.02 % at 40 steps per cycle (BDF2 0.8 %); but it amplifies a
                 free oscillation by about as much per cycle as BDF2 damps it (0.6 % at 40 steps), so a growth
                 rate or a flutter speed is no better with it (docs/engine.md, Third-order time steps)."

@@ -70,7 +70,7 @@ struct SolverOptions {
   // (default extrapolated) sets it (docs/engine.md, "Multigrid and dual-time convergence").
   bool dual_time_extrapolate = false;
   // Dual time: the order of the BDF in physical time, 2 or 3 (engine/core/bdf.hpp; the first steps
-  // from a start take the orders their levels allow, 1 then 2). The case's numerics.time_scheme.
+  // from a start take the orders their levels allow, 1 then 2). The case's numerics.time_order.
   int time_order = 2;
   // Steady iterations and the pseudo-time iterations of dual time: FAS multigrid (multigrid.hpp;
   // levels 1 = single grid).
@@ -207,6 +207,9 @@ class EulerSolver {
   const SolverOptions& options() const { return options_; }  // cfl resolved
   /// Grid levels in use, the fine one included (fewer than asked where the mesh is too small).
   int multigrid_levels() const { return 1 + static_cast<int>(coarse_.size()); }
+  /// The BDF order the next dual-time step takes: 1 after a start, then up to
+  /// SolverOptions::time_order as the earlier levels accumulate (a coupled structure matches it).
+  int next_dual_time_order() const { return history_ + 1; }
 
   /// Moves the mesh to `pose` without time passing (before a steady solve or a run's start).
   void set_pose(const SectionPose& pose);

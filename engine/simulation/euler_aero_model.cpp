@@ -30,8 +30,7 @@ class EulerAeroModel final : public AerodynamicModel {
         tally_(inner_),
         // dt (c / a_inf) = dtau / omega_alpha, omega_alpha = 2 M / Ubar.
         t_per_tau_(c.speed.ubar / (2.0 * c.flow.mach)),
-        mach_(c.flow.mach),
-        time_order_(c.numerics.time_order) {
+        mach_(c.flow.mach) {
     if (!(c.flow.mach > 0.0)) throw InvalidInput("flow.mach", "the Euler coupling needs a Mach number > 0");
     if (!(c.speed.ubar > 0.0))
       throw InvalidInput("speed.ubar", "the Euler coupling needs a reduced speed > 0");
@@ -68,7 +67,6 @@ class EulerAeroModel final : public AerodynamicModel {
     state_ = state;
     previous_ = state;
     previous2_ = state;
-    history_ = 0;
     steps_ = 0;
     flap_now_ = {state.q(2), section_.flap_mode() == FlapMode::spring_driven ? 0.0 : state.q_rate(2), 0.0};
     loads_ = coefficients(solver_.loads());
@@ -200,7 +198,6 @@ class EulerAeroModel final : public AerodynamicModel {
       return pose_of(stage);
     });
     state_ = stage;  // the last stage (alpha = 1) is the new level; q'' is set from the new loads
-    history_ = 0;
   }
 
   void step_dual_time(double dtau, const structure::FlapTrajectory* flap) {
@@ -213,13 +210,13 @@ class EulerAeroModel final : public AerodynamicModel {
     ++steps_;
     SectionState next = state_;  // the estimate of the new level; before the first sub-iteration, q_n
     structure::LoadPredictor predictor = predictor_;
+    const int order = solver_.next_dual_time_order();  // BDF1, BDF2, then numerics.time_order
     tally_.add(solver_.step_dual_time(dtau * t_per_tau_, inner_, [&](const flow::SubiterationInfo& info) {
       const Eigen::Vector3d load = section_.generalized_load(coefficients(info.loads));
       predictor.q_about = iterate_coordinates(info.origin, state_, previous_, next);
-      // The flow's order at this step (EulerSolver: BDF1, BDF2, then numerics.time_order).
-      next = history_ >= 2
-                 ? section_.bdf3_step(state_, previous_, previous2_, load, dtau, flap_new, &predictor)
-             : history_ == 1
+      // The structure takes the flow's order at this step.
+      next = order >= 3 ? section_.bdf3_step(state_, previous_, previous2_, load, dtau, flap_new, &predictor)
+             : order == 2
                  ? section_.bdf2_step(state_, previous_, load, dtau, flap_new, &predictor)
                  : section_.bdf2_step(state_, state_, load, 1.5 * dtau, flap_new, &predictor);  // BDF1
       return pose_of(next);
@@ -227,7 +224,6 @@ class EulerAeroModel final : public AerodynamicModel {
     previous2_ = previous_;
     previous_ = state_;
     state_ = next;
-    history_ = std::min(history_ + 1, time_order_ >= 3 ? 2 : 1);
     last_dtau_ = dtau;
   }
 
@@ -269,8 +265,6 @@ class EulerAeroModel final : public AerodynamicModel {
   double stable_dtau_ = 0.0;
 
   SectionState state_, previous_, previous2_;  // the levels n, n-1 and (BDF3) n-2
-  int history_ = 0;                            // earlier levels the next step's BDF has (at most 2)
-  int time_order_ = 2;                         // numerics.time_order
   double last_dtau_ = 0.0;
   structure::FlapMotion flap_now_;
   structure::AeroCoefficients loads_;

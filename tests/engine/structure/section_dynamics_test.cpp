@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace st = flutterlab::structure;
 using flutterlab::pi;
@@ -26,28 +27,29 @@ st::SectionState run_stages(const st::SectionDynamics& d, const std::vector<doub
   }
   return x;
 }
-st::SectionState run_bdf2(const st::SectionDynamics& d, double dtau, double tau_end,
-                          const st::SectionState& exact1) {
-  st::SectionState prev = start_state(), now = exact1;  // start BDF2 from the exact first step
+// BDF2 or BDF3 free vibration to tau_end from the exact first levels (`exact[0]` the state at dtau,
+// `exact[1]` at 2 dtau for BDF3).
+st::SectionState run_bdf(const st::SectionDynamics& d, double dtau, double tau_end,
+                         const std::vector<st::SectionState>& exact) {
+  const bool bdf3 = exact.size() >= 2;
+  st::SectionState prev2 = start_state(), prev = bdf3 ? exact[0] : start_state(), now = exact.back();
   const int n = static_cast<int>(std::lround(tau_end / dtau));
-  for (int i = 1; i < n; ++i) {
-    const st::SectionState next = d.bdf2_step(now, prev, Eigen::Vector3d::Zero(), dtau);
-    prev = now;
-    now = next;
-  }
-  return now;
-}
-st::SectionState run_bdf3(const st::SectionDynamics& d, double dtau, double tau_end,
-                          const st::SectionState& exact1, const st::SectionState& exact2) {
-  st::SectionState prev2 = start_state(), prev = exact1, now = exact2;  // from the exact first two steps
-  const int n = static_cast<int>(std::lround(tau_end / dtau));
-  for (int i = 2; i < n; ++i) {
-    const st::SectionState next = d.bdf3_step(now, prev, prev2, Eigen::Vector3d::Zero(), dtau);
+  for (int i = static_cast<int>(exact.size()); i < n; ++i) {
+    const st::SectionState next = bdf3 ? d.bdf3_step(now, prev, prev2, Eigen::Vector3d::Zero(), dtau)
+                                       : d.bdf2_step(now, prev, Eigen::Vector3d::Zero(), dtau);
     prev2 = prev;
     prev = now;
     now = next;
   }
   return now;
+}
+st::SectionState run_bdf2(const st::SectionDynamics& d, double dtau, double tau_end,
+                          const st::SectionState& exact1) {
+  return run_bdf(d, dtau, tau_end, {exact1});
+}
+st::SectionState run_bdf3(const st::SectionDynamics& d, double dtau, double tau_end,
+                          const st::SectionState& exact1, const st::SectionState& exact2) {
+  return run_bdf(d, dtau, tau_end, {exact1, exact2});
 }
 }  // namespace
 
