@@ -2518,16 +2518,18 @@ components:
           additionalProperties: false
           properties:
             history_stride:
-              description: "Keep every n-th time step in the histories. Unit: steps."
+              description: "Keep every n-th time step in the result's history (the first and the last always) and the table
+                shocks at the same instants. Runs record and analyse every step: no summary figure depends on
+                it. Unit: steps."
               type: integer
               minimum: 1
               maximum: 100000
               default: 1
               x-unit: steps
             surface_every_tbar:
-              description: "Euler response and closed_loop: keep the surface Cp(x/c) every this many tbar, on the history's
-                steps (0: none); widened to timeline.tbar_end / 400 where that is longer (at most 400
-                instants). Unit: tbar."
+              description: "Euler response and closed_loop: keep the surface Cp(x/c) every this many tbar, at the first time
+                step at or after each instant (0: none); widened to timeline.tbar_end / 400 where that is
+                longer (at most 400 instants). Unit: tbar."
               type: number
               minimum: 0
               maximum: 1000

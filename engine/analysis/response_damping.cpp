@@ -42,7 +42,7 @@ ResponseDamping response_damping(const simulation::TimeHistory& h, std::vector<s
   std::vector<std::vector<double>> channels(3);
   const double dt = n_avail > stride ? h.tbar[first + stride] - h.tbar[first] : 0.0;
   for (std::size_t i = first; i < h.size(); i += stride) {
-    // the history's last row may be off the grid (history_stride): uniform spacing only
+    // the last row may be off this stride's grid: uniform spacing only
     if (i > first && std::abs((h.tbar[i] - h.tbar[i - stride]) - dt) > 1e-9 * dt) break;
     channels[0].push_back(h.xi[i]);
     channels[1].push_back(h.alpha_deg[i]);

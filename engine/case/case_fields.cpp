@@ -514,12 +514,16 @@ std::vector<FieldSpec> make_case_fields() {
   // --- sweeps and output ---
   f.push_back(number_list("sweep.mach", &Case::sweep, &SweepSpec::mach, "", above_to(0, 0.95),
                           "flutter_sweep: the Mach numbers of the sweep."));
-  f.push_back(number("output.history_stride", &Case::output, &OutputSpec::history_stride, "steps",
-                     between(1, 100000), "Keep every n-th time step in the histories."));
+  f.push_back(
+      number("output.history_stride", &Case::output, &OutputSpec::history_stride, "steps", between(1, 100000),
+             "Keep every n-th time step in the result's history (the first and the last always) and the "
+             "table shocks at the same instants. Runs record and analyse every step: no summary "
+             "figure depends on it."));
   f.push_back(number(
       "output.surface_every_tbar", &Case::output, &OutputSpec::surface_every_tbar, "tbar", between(0, 1000),
-      "Euler response and closed_loop: keep the surface Cp(x/c) every this many tbar, on the history's "
-      "steps (0: none); widened to timeline.tbar_end / 400 where that is longer (at most 400 instants)."));
+      "Euler response and closed_loop: keep the surface Cp(x/c) every this many tbar, at the first time "
+      "step at or after each instant (0: none); widened to timeline.tbar_end / 400 where that is longer (at "
+      "most 400 instants)."));
   f.push_back(
       number_list("output.field_snapshots_tbar", &Case::output, &OutputSpec::field_snapshots_tbar, "tbar",
                   between(0, 2000),

@@ -103,7 +103,6 @@ ClosedLoopResult run_closed_loop(const Case& c, const RunControl& control, const
   options.tbar_end = c.timeline.tbar_end;
   options.dtau = closed_loop_time_step(c, model->preferred_dtau());
   options.sensor_x_over_c = c.sensor.x_over_c;
-  options.history_stride = c.output.history_stride;
   // A loop that has lost the flutter is stopped (stop_alpha_rad), so the answer is "not suppressed",
   // not a divergence.
   options.stop_alpha_rad = stop_alpha_rad(c, StoppingRun::closed_loop);

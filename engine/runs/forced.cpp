@@ -70,13 +70,10 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
     h.sensor.push_back(nan);
     h.power_coefficient.push_back(nan);
   };
-  // Every step's loads, for the loop extremes and periodicity (the history keeps every stride-th).
-  std::vector<double> cl_all{solver.loads().cl}, cm_all{solver.loads().cm_ea};
   record(0.0);
 
   // 3. March in time.
   InnerConvergenceTally inner(euler_inner_iterations(c));
-  const int stride = std::max(1, c.output.history_stride);
   for (long step = 1; step <= n_steps; ++step) {
     control.check_cancelled();
     const double t_new = step * dt;
@@ -87,10 +84,7 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
     } else {
       solver.step_explicit(dt, [&](const flow::StageInfo& s) { return pose_at(s.t_stage); });
     }
-    const flow::SectionLoads l = solver.loads();
-    cl_all.push_back(l.cl);
-    cm_all.push_back(l.cm_ea);
-    if (step % stride == 0 || step == n_steps) record(t_new);
+    record(t_new);
     if (step % std::max(1, steps_per_cycle / 20) == 0) {
       Progress p;
       p.stage = dual ? "forced (dual time)" : "forced (explicit)";
@@ -103,20 +97,19 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
 
   // 4. Summary: loop extremes and first harmonics of the last cycle; periodicity against the cycle
   //    before.
-  const std::size_t n = cl_all.size(), per = static_cast<std::size_t>(steps_per_cycle);
+  const std::size_t n = h.cl.size(), per = static_cast<std::size_t>(steps_per_cycle);
   const std::size_t first_last = n > per ? n - per - 1 : 0;
   auto extremes = [&](const std::vector<double>& v, double& lo, double& hi) {
     lo = *std::min_element(v.begin() + static_cast<long>(first_last), v.end());
     hi = *std::max_element(v.begin() + static_cast<long>(first_last), v.end());
   };
   double cl_lo, cl_hi, cm_lo, cm_hi;
-  extremes(cl_all, cl_lo, cl_hi);
-  extremes(cm_all, cm_lo, cm_hi);
+  extremes(h.cl, cl_lo, cl_hi);
+  extremes(h.cm, cm_lo, cm_hi);
   double periodicity = nan;
   if (n > 2 * per) {
     double worst = 0.0;
-    for (std::size_t k = first_last; k < n; ++k)
-      worst = std::max(worst, std::abs(cl_all[k] - cl_all[k - per]));
+    for (std::size_t k = first_last; k < n; ++k) worst = std::max(worst, std::abs(h.cl[k] - h.cl[k - per]));
     periodicity = worst / std::max(1e-12, 0.5 * (cl_hi - cl_lo));
   }
   // The first harmonics of the last cycle against sin(2 pi tbar), the motion's: from every step, so
@@ -124,8 +117,8 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
   if (n > per) {
     std::vector<double> tbar_all(n);
     for (std::size_t k = 0; k < n; ++k) tbar_all[k] = static_cast<double>(k) / steps_per_cycle;
-    const std::complex<double> hl = analysis::first_harmonic(tbar_all, cl_all);
-    const std::complex<double> hm = analysis::first_harmonic(tbar_all, cm_all);
+    const std::complex<double> hl = analysis::first_harmonic(tbar_all, h.cl);
+    const std::complex<double> hm = analysis::first_harmonic(tbar_all, h.cm);
     r.cl_harmonic_amplitude = std::abs(hl);
     r.cl_harmonic_phase_deg = std::arg(hl) * rad_to_deg;
     r.cm_harmonic_amplitude = std::abs(hm);

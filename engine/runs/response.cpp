@@ -62,7 +62,6 @@ ResponseResult simulate_response(const Case& c, const RunControl& control, Stead
   CoupledRunOptions o;
   o.tbar_end = c.timeline.tbar_end;
   o.sensor_x_over_c = c.sensor.x_over_c;
-  o.history_stride = c.output.history_stride;
   o.stop_alpha_rad = stop_alpha_rad(c, StoppingRun::response);
   o.surface_every_tbar = surface_interval_tbar(c);
   o.field_snapshots_tbar = c.output.field_snapshots_tbar;

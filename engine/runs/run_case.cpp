@@ -76,6 +76,32 @@ void check_result_numbers(simulation::RunResult& r) {
   }
 }
 
+void thin_history(simulation::RunResult& r, int stride) {
+  if (stride <= 1 || !r.history || r.history->size() < 3) return;
+  simulation::TimeHistory& h = *r.history;
+  const std::size_t n = h.size();
+  auto kept = [&](std::size_t i) { return i % static_cast<std::size_t>(stride) == 0 || i + 1 == n; };
+  // The shocks at the instants kept and at those of the surface pressure (its view marks them).
+  std::vector<double> kept_tbar;
+  for (std::size_t i = 0; i < n; ++i)
+    if (kept(i)) kept_tbar.push_back(h.tbar[i]);
+  if (const simulation::ResultTable* surface = r.table("surface_history"))
+    for (const std::vector<double>& row : surface->rows) kept_tbar.push_back(row.front());
+  std::sort(kept_tbar.begin(), kept_tbar.end());
+  for (const auto& [name, column] : h.columns()) {
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < column->size(); ++i)
+      if (kept(i)) (*column)[w++] = (*column)[i];
+    column->resize(w);
+  }
+  for (simulation::ResultTable& t : r.tables) {
+    if (t.name != "shocks") continue;
+    std::erase_if(t.rows, [&](const std::vector<double>& row) {
+      return !std::binary_search(kept_tbar.begin(), kept_tbar.end(), row.front());
+    });
+  }
+}
+
 simulation::RunResult run_case(const simulation::ValidatedCase& validated, const RunControl& control) {
   using simulation::CaseKind;
   const simulation::Case& c = validated.value();
@@ -107,6 +133,7 @@ simulation::RunResult run_case(const simulation::ValidatedCase& validated, const
       break;
   }
   r.kind = c.kind;
+  thin_history(r, c.output.history_stride);
   check_result_numbers(r);
   return r;
 }

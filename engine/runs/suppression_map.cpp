@@ -60,7 +60,6 @@ std::vector<simulation::Case> expand_map(const simulation::Case& c) {
         point.actuator.beta_max_deg = beta_max;
         point.actuator.rate_deg_per_tbar = rate;
         point.controller.sample_period_tau = te;
-        point.output.history_stride = 1;
         point.timeline.tbar_end = std::max(c.timeline.tbar_end, perturbation_tbar(point) + window);
         for (int s = 0; s < n_seeds; ++s) {
           point.controller.seed = c.controller.seed + s;

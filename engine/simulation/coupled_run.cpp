@@ -91,7 +91,6 @@ double paper_accelerometer_scale(double mach, double ubar) {
 CoupledRun::CoupledRun(std::unique_ptr<AerodynamicModel> model, const CoupledRunOptions& options)
     : model_(std::move(model)), options_(options) {
   if (!model_) throw std::invalid_argument("CoupledRun: no aerodynamic model");
-  if (options_.history_stride < 1) options_.history_stride = 1;
   std::sort(options_.field_snapshots_tbar.begin(), options_.field_snapshots_tbar.end());
   dtau_ = options_.dtau > 0.0 ? options_.dtau : model_->preferred_dtau();
   sensor_x_ = structure::semichord_station(options_.sensor_x_over_c);
@@ -196,6 +195,7 @@ void CoupledRun::step() {
   try {
     if (model_->section().flap_mode() != FlapMode::free && drive_) {
       const structure::FlapTrajectory flap{drive_(tau_, dtau_, beta_command_)};
+      centre_last_power(flap.start.beta_rate);
       model_->step(dtau_, &flap);
     } else {
       model_->step(dtau_, nullptr);
@@ -223,7 +223,7 @@ void CoupledRun::step() {
     end_or_throw_divergence(DivergenceSource::state, what);
     return;
   }
-  if (n_steps_ % options_.history_stride == 0 || is_finished()) record();
+  record();
 }
 
 void CoupledRun::end_or_throw_divergence(DivergenceSource source, const std::string& message) {
@@ -232,8 +232,8 @@ void CoupledRun::end_or_throw_divergence(DivergenceSource source, const std::str
     if (source == DivergenceSource::state) throw DivergenceError(message);
     throw DivergenceError(message + " (coupled run at tbar " + std::to_string(tbar()) + ")");
   }
-  // The run ends at the last step that succeeded: tau and the history (its rows up to there, at
-  // history_stride) stay; the model's state is not read again.
+  // The run ends at the last step that succeeded: tau and the history (its rows up to there) stay;
+  // the model's state is not read again.
   divergence_ = message;
   divergence_source_ = source;
 }
@@ -296,6 +296,19 @@ void CoupledRun::update_sensor() {
   sensor_ = readout_ ? readout_(a, tau_) : a;
 }
 
+// A driven flap's rate can jump at a step boundary (an actuator that starts or stops its slew there):
+// the power of that instant takes the mean of the rates on either side, the state's (the step that
+// ended) and the drive's (the step that starts). Then the trapezoid of the power over the steps is
+// the trapezoid of Ch d(beta) over them, second order; the rate of one side alone makes it a one-sided
+// rule, first order in the step (docs/engine.md, "The flap's power").
+void CoupledRun::centre_last_power(double rate_after) {
+  if (!options_.record_history || history_.power_coefficient.empty() ||
+      model_->section().flap_mode() != FlapMode::driven)
+    return;
+  const double rate_before = model_->section_state().q_rate(2);
+  history_.power_coefficient.back() = history_.ch.back() * 2.0 * pi * 0.5 * (rate_before + rate_after);
+}
+
 void CoupledRun::record() {
   if (!options_.record_history) return;
   const structure::SectionState& s = model_->section_state();
@@ -324,8 +337,8 @@ void CoupledRun::record() {
   record_flow_pictures();
 }
 
-// The surface pressure every options_.surface_every_tbar (on recorded steps: the first at or after
-// each instant) and the flow fields at options_.field_snapshots_tbar (the first step at or after).
+// The surface pressure every options_.surface_every_tbar (the first step at or after each instant) and the
+// flow fields at options_.field_snapshots_tbar (the first step at or after).
 void CoupledRun::record_flow_pictures() {
   const double t = tbar();
   const double eps = 1e-9 * std::max(1.0, std::abs(t));

@@ -12,7 +12,8 @@
 // interface. Angles: radians inside, degrees in the history.
 //
 // The history (TimeHistory of run_result.hpp; the CSV header and JSON keys, in this order) is the
-// contract. One row at tbar = 0 (initialize), then after every history_stride-th step and the last:
+// contract. One row at tbar = 0 (initialize), then one after every step (output.history_stride thins
+// the result's history after the analysis: runs::thin_history):
 //   tbar               tau / (2 pi)
 //   xi                 plunge h / b, positive down
 //   alpha_deg          pitch about the elastic axis, nose up, deg
@@ -25,7 +26,9 @@
 //   sensor             the sensor readout of the station's vertical acceleration d2(z/b)/d(tau)2,
 //                      positive down (raw unless a readout scales or filters it)
 //   power_coefficient  ch * d(beta)/d(tbar), beta in radians (the paper's Fig. 10); d(beta)/d(tbar)
-//                      = 2 pi beta'
+//                      = 2 pi beta'; a driven flap's rate is the mean of the steps' on either side of
+//                      the instant (the last row: the step before), so the trapezoid of this column
+//                      is that of ch d(beta)
 //
 // A closed loop (engine/runs/closed_loop.cpp) plugs in through three hooks and never
 // reaches into the loop:
@@ -168,7 +171,6 @@ struct CoupledRunOptions {
   double tbar_end = 30.0;        // is_finished() once tbar reaches this
   double dtau = 0.0;             // time step in tau; 0 = the model's preferred step
   double sensor_x_over_c = 0.5;  // accelerometer station, fraction of chord from the leading edge
-  int history_stride = 1;        // record every n-th step (the first and the last are recorded)
   bool record_history = true;
   double stop_alpha_rad = 0.0;  // > 0: is_finished() once |alpha| exceeds this (a response that has grown)
   double surface_every_tbar = 0.0;  // > 0: the table "surface_history" of Cp(x/c) every this many tbar
@@ -248,6 +250,7 @@ class CoupledRun {
  private:
   enum class DivergenceSource { flow, controller, state };
   void record();
+  void centre_last_power(double rate_after);
   void record_flow_pictures();
   void update_sensor();
   /// A step failed: below half the stop angle (or without one) throws DivergenceError, else ends the

@@ -19,18 +19,24 @@ struct TimeHistory {
 
   std::size_t size() const { return tbar.size(); }
   /// Column names in the contract's order, paired with the columns.
-  std::vector<std::pair<const char*, const std::vector<double>*>> columns() const {
-    return {{"tbar", &tbar},
-            {"xi", &xi},
-            {"alpha_deg", &alpha_deg},
-            {"beta_deg", &beta_deg},
-            {"beta_cmd_deg", &beta_cmd_deg},
-            {"cl", &cl},
-            {"cm", &cm},
-            {"ch", &ch},
-            {"sensor", &sensor},
-            {"power_coefficient", &power_coefficient}};
+  template <class History>
+  static auto columns_of(History& h) {
+    using Column = decltype(&h.tbar);
+    return std::vector<std::pair<const char*, Column>>{{"tbar", &h.tbar},
+                                                       {"xi", &h.xi},
+                                                       {"alpha_deg", &h.alpha_deg},
+                                                       {"beta_deg", &h.beta_deg},
+                                                       {"beta_cmd_deg", &h.beta_cmd_deg},
+                                                       {"cl", &h.cl},
+                                                       {"cm", &h.cm},
+                                                       {"ch", &h.ch},
+                                                       {"sensor", &h.sensor},
+                                                       {"power_coefficient", &h.power_coefficient}};
   }
+  std::vector<std::pair<const char*, const std::vector<double>*>> columns() const {
+    return columns_of(*this);
+  }
+  std::vector<std::pair<const char*, std::vector<double>*>> columns() { return columns_of(*this); }
 };
 
 /// One axis of a table view: the column drawn on it, its label and unit for people.

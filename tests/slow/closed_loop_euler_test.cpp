@@ -129,10 +129,11 @@ TEST(PaperClosedLoopEuler, DISABLED_Fig8SuppressesMoreSlowlyThanFig4WithTheSprin
 }
 
 // Not reproduced: the loop halves the response in 0.60 tbar (the paper's in 11.4) and then barely
-// moves the flap, so the power at tbar 21 is 0 (the paper: 0.20 hp/ft), and the average over
-// flutterlab's half-decay interval [17.00, 17.60] is 0.0166 hp/ft (ratio 0.101, just inside the
-// factor 10; docs/validation.md, seed 1 on the converged engine; it was 0.0153 before dual time
-// converged each step). Both of the paper's numbers are checked.
+// moves the flap, so the power at tbar 21 is 0.0002 hp/ft (the paper: 0.20 hp/ft), and the average
+// over flutterlab's half-decay interval [17.00, 17.60] is 0.0285 hp/ft (ratio 0.17, inside the
+// factor 10; docs/validation.md, seed 1; it was 0.0153 before dual time converged each step, and
+// 0.0166 before the power took the mean of the flap's rates either side of an instant: docs/engine.md,
+// "The flap's power"). Both of the paper's numbers are checked.
 TEST(PaperClosedLoopEuler, DISABLED_Fig4PowerAgainstThePaper) {
   const simulation::RunResult& r = euler_run("fig4");
   // P = 2 rho V^2 b^2 (omega_alpha / 2 pi) x Ch dbeta/dtbar: 1874.05 hp/ft per unit at the paper's numbers.

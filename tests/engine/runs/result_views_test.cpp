@@ -292,6 +292,64 @@ TEST(FlowPictures, AnEulerResponseKeepsTheSurfaceAtTheSampledInstantsAndTheSnaps
   EXPECT_GT(peak, 1.0) << "M 0.85 about a NACA 0012: a supersonic pocket";
 }
 
+// output.history_stride thins what the result carries, after the analysis: every summary figure is
+// the same to the bit at any stride, the history is every stride-th row of the full one (the first
+// and the last always), and the shocks are kept at the history's instants and at the surface's.
+TEST(HistoryStride, NoSummaryFigureDependsOnTheStride) {
+  for (const auto& [name, c] : fast_cases()) {
+    const sim::RunResult* full = nullptr;
+    for (const auto& [n, r] : fast_results())
+      if (n == name) full = &r;
+    ASSERT_NE(full, nullptr);
+    if (!full->history) continue;
+    for (int stride : {7, 100000}) {
+      sim::Case thinned_case = c;
+      thinned_case.output.history_stride = stride;
+      const sim::RunResult r = flutterlab::runs::run_case(sim::ValidatedCase::validate(thinned_case));
+      ASSERT_EQ(r.summary.size(), full->summary.size()) << name;
+      for (std::size_t k = 0; k < r.summary.size(); ++k) {
+        const auto& [figure, value] = r.summary[k];
+        const double* a = std::get_if<double>(&value);
+        const double* b = std::get_if<double>(&full->summary[k].second);
+        if (a && b && std::isnan(*a) && std::isnan(*b)) continue;
+        EXPECT_TRUE(value == full->summary[k].second) << name << ", stride " << stride << ": " << figure;
+      }
+      const sim::TimeHistory& h = *r.history;
+      const sim::TimeHistory& f = *full->history;
+      std::size_t expected = 0;
+      for (std::size_t i = 0; i < f.size(); ++i) expected += i % stride == 0 || i + 1 == f.size();
+      ASSERT_EQ(h.size(), expected) << name << ", stride " << stride;
+      for (std::size_t i = 0, w = 0; i < f.size(); ++i) {
+        if (!(i % stride == 0 || i + 1 == f.size())) continue;
+        const auto mine = h.columns(), theirs = f.columns();
+        for (std::size_t col = 0; col < mine.size(); ++col) {
+          const double x = (*mine[col].second)[w], y = (*theirs[col].second)[i];
+          EXPECT_TRUE(x == y || (std::isnan(x) && std::isnan(y)))
+              << name << ": " << mine[col].first << " row " << i;
+        }
+        ++w;
+      }
+      const sim::ResultTable* shocks = r.table("shocks");
+      if (shocks == nullptr) continue;
+      std::set<double> instants(h.tbar.begin(), h.tbar.end());
+      if (const sim::ResultTable* surface = r.table("surface_history"))
+        for (const auto& row : surface->rows) instants.insert(row[0]);
+      for (const auto& row : shocks->rows)
+        EXPECT_EQ(instants.count(row[0]), 1u) << name << ": shocks at " << row[0];
+      std::set<double> kept_shocks, all_shocks;
+      for (const auto& row : shocks->rows) kept_shocks.insert(row[0]);
+      if (const sim::ResultTable* all = full->table("shocks"))
+        for (const auto& row : all->rows) all_shocks.insert(row[0]);
+      const sim::ResultTable* surface = r.table("surface_history");
+      for (const auto& row : surface ? surface->rows : std::vector<std::vector<double>>{}) {
+        if (all_shocks.count(row[0]) == 0) continue;
+        EXPECT_EQ(kept_shocks.count(row[0]), 1u)
+            << name << ": the surface at " << row[0] << " marks its shocks";
+      }
+    }
+  }
+}
+
 TEST(FlowPictures, TheResultsSizeLimitIsCheckedOnAdmission) {
   sim::Case c = sim::find_preset("fig6")->value;
   auto blames = [](const sim::Case& x, const std::string& field) {

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 #include <string>
 
+#include "engine/control/actuator.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/linear_aero/wagner_finite_state.hpp"
 
@@ -33,7 +35,7 @@ double max_real_eigenvalue(const Eigen::MatrixXd& A) {
 TEST(CoupledRun, WindOffEnergyIsConservedOverHundredPeriods) {
   sim::CoupledRunOptions o;
   o.tbar_end = 100.0;
-  o.history_stride = 1000000;
+  o.record_history = false;
   sim::CoupledRun run(sim::make_wind_off_model(paper_64a006(60.0), st::FlapMode::free), o);
   st::SectionState s0;
   s0.q << 0.02, 2.0 * pi / 180, -1.0 * pi / 180;
@@ -160,6 +162,49 @@ TEST(CoupledRun, HistoryColumnsFollowTheContract) {
   // sensor at midchord: xi'' + (0 - a_h) alpha''
   const st::SectionState& x = run.state();
   EXPECT_NEAR(h.sensor.back(), x.q_accel(0) + 0.2 * x.q_accel(1), 1e-14);
+}
+
+// A rate-limited actuator slewing to random targets: its rate jumps at step boundaries (a slew that
+// starts at a command) and within steps (one that arrives). The power's trapezoid over the history is
+// the trapezoid of Ch d(beta) over the steps (to round-off; the first row's half weight aside), over
+// an ensemble of actuators, targets and time steps. A power with the rate of the step before alone
+// misses it by the size of the jumps.
+TEST(CoupledRun, DrivenFlapPowerIntegratesToTheHingeMomentsWorkOverTheSteps) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 12; ++trial) {
+    sim::CoupledRunOptions o;
+    o.tbar_end = 3.0;
+    o.dtau = 2.0 * pi / (20.0 + 100.0 * unit(rng));
+    sim::CoupledRun run(sim::make_theodorsen_model(paper_64a006(60.0), 2.5, st::FlapMode::driven), o);
+    flutterlab::control::Actuator actuator({2.0 * pi / 180, (0.5 + 3.0 * unit(rng)) * pi / 180, 0.0});
+    const int steps_per_command = 3 + static_cast<int>(10 * unit(rng));
+    long n = 0;
+    double target = 0.0;
+    run.set_flap_drive([&](double, double dtau, double) {
+      if (n++ % steps_per_command == 0) target = (4.0 * unit(rng) - 2.0) * pi / 180;
+      const double beta0 = actuator.position();
+      return st::FlapMotion{beta0, (actuator.advance(target, dtau) - beta0) / dtau, 0.0};
+    });
+    run.initialize({});
+    run.advance_to_end();
+    const sim::TimeHistory& h = run.history();
+    double power = 0.0, work = 0.0, scale = 0.0, one_sided = 0.0;
+    for (std::size_t i = 0; i + 1 < h.size(); ++i) {
+      const double dtbar = h.tbar[i + 1] - h.tbar[i];
+      const double dbeta = (h.beta_deg[i + 1] - h.beta_deg[i]) * pi / 180;
+      power += 0.5 * (h.power_coefficient[i] + h.power_coefficient[i + 1]) * dtbar;
+      work += 0.5 * (h.ch[i] + h.ch[i + 1]) * dbeta;
+      one_sided += h.ch[i + 1] * dbeta;
+      scale += std::abs(h.ch[i + 1] * dbeta);
+    }
+    // the first row's rate is half the first step's (the flap starts from rest): the trapezoid of
+    // the power gives its Ch half the weight of that of Ch d(beta)
+    const double first = 0.5 * (h.tbar[1] - h.tbar[0]) * h.power_coefficient[0];
+    EXPECT_NEAR(power + first, work, 1e-12 * scale) << "trial " << trial;
+    EXPECT_GT(std::abs(one_sided - work), 1e-3 * scale)
+        << "trial " << trial << ": the test must tell them apart";
+  }
 }
 
 // FlapMode::spring_driven: the actuator anchors the hinge spring. Wind off, with the anchor held at
