@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace flutterlab::analysis {
 
@@ -102,17 +103,24 @@ DampingFit fit_damped_sinusoids(const std::vector<std::vector<double>>& channels
   return fit;
 }
 
+namespace {
+// The parabola through the three samples about sample i: its vertex (time, value).
+std::pair<double, double> vertex(const std::vector<double>& y, std::size_t i, double dt) {
+  const double a = y[i - 1], b = y[i], c = y[i + 1];
+  const double den = a - 2.0 * b + c;
+  const double off = den != 0.0 ? 0.5 * (a - c) / den : 0.0;
+  return {(static_cast<double>(i) + off) * dt, b - 0.25 * (a - c) * off};
+}
+}  // namespace
+
 LogDecrement log_decrement(const std::vector<double>& y, double dt) {
   LogDecrement r;
   std::vector<double> t_peak, y_peak;
   for (std::size_t i = 1; i + 1 < y.size(); ++i) {
     if (y[i] > y[i - 1] && y[i] >= y[i + 1] && y[i] > 0.0) {
-      // parabola through three samples
-      const double a = y[i - 1], b = y[i], c = y[i + 1];
-      const double den = a - 2.0 * b + c;
-      const double off = den != 0.0 ? 0.5 * (a - c) / den : 0.0;
-      t_peak.push_back((static_cast<double>(i) + off) * dt);
-      y_peak.push_back(b - 0.25 * (a - c) * off);
+      const auto [t, v] = vertex(y, i, dt);
+      t_peak.push_back(t);
+      y_peak.push_back(v);
     }
   }
   r.n_peaks = static_cast<int>(t_peak.size());
@@ -123,6 +131,65 @@ LogDecrement log_decrement(const std::vector<double>& y, double dt) {
   r.growth_rate = std::log(y_peak.back() / y_peak.front()) / span;
   r.frequency = 2.0 * 3.14159265358979323846 * cycles / span;
   r.valid = true;
+  return r;
+}
+
+LimitCycle limit_cycle(const std::vector<double>& y, double dt) {
+  LimitCycle r;
+  if (y.size() < 8) return r;
+  // Cycles: from one upward crossing of the last half's mean to the next; a cycle's amplitude is
+  // half its range (extremes refined by a parabola), so wiggles within a cycle do not count.
+  double centre = 0.0;
+  const std::size_t half = y.size() / 2;
+  for (std::size_t i = half; i < y.size(); ++i) centre += y[i] / static_cast<double>(y.size() - half);
+  std::vector<double> amplitude, t_crossing;
+  std::size_t start = 0;
+  for (std::size_t i = 1; i < y.size(); ++i) {
+    if (!(y[i - 1] < centre && y[i] >= centre)) continue;
+    const double t_cross = (static_cast<double>(i - 1) + (centre - y[i - 1]) / (y[i] - y[i - 1])) * dt;
+    if (!t_crossing.empty()) {
+      std::size_t i_max = start, i_min = start;
+      for (std::size_t j = start; j < i; ++j) {
+        if (y[j] > y[i_max]) i_max = j;
+        if (y[j] < y[i_min]) i_min = j;
+      }
+      auto refined = [&](std::size_t j) {
+        return j > 0 && j + 1 < y.size() ? vertex(y, j, dt).second : y[j];
+      };
+      amplitude.push_back(0.5 * (refined(i_max) - refined(i_min)));
+    }
+    t_crossing.push_back(t_cross);
+    start = i;
+  }
+  const int n = static_cast<int>(amplitude.size());
+  r.cycles = n;
+  if (n < limit_cycle_min_cycles) return r;
+  for (double a : amplitude)
+    if (!(a > 0.0)) return r;
+  const int early = std::max(2, n / 4), late = std::max(3, n / 2);
+  const int late0 = n - late;
+  r.first_amplitude = amplitude.front();
+  r.onset_rate = std::log(amplitude[static_cast<std::size_t>(early - 1)] / amplitude.front()) / (early - 1);
+  // the least-squares slope of ln(amplitude) against the cycle over the last half
+  double sk = 0.0, sl = 0.0, skk = 0.0, skl = 0.0;
+  for (int k = late0; k < n; ++k) {
+    const double l = std::log(amplitude[static_cast<std::size_t>(k)]);
+    sk += k, sl += l, skk += static_cast<double>(k) * k, skl += k * l;
+  }
+  r.settled_rate = (late * skl - sk * sl) / (late * skk - sk * sk);
+  double lo = amplitude.back(), hi = lo, mean = 0.0;
+  for (int k = late0; k < n; ++k) {
+    const double a = amplitude[static_cast<std::size_t>(k)];
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+    mean += a / late;
+  }
+  r.amplitude = mean;
+  r.settled_from = t_crossing[static_cast<std::size_t>(late0)];
+  r.frequency = 2.0 * 3.14159265358979323846 * late / (t_crossing.back() - r.settled_from);
+  r.detected = r.onset_rate > limit_cycle_onset_rate && std::abs(r.settled_rate) < limit_cycle_settled_rate &&
+               (hi - lo) < limit_cycle_spread * mean &&
+               mean > limit_cycle_amplitude_ratio * r.first_amplitude;
   return r;
 }
 

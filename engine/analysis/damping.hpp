@@ -45,4 +45,37 @@ struct LogDecrement {
 /// From the positive peaks of one channel sampled at spacing dt (peaks refined by a parabola).
 LogDecrement log_decrement(const std::vector<double>& y, double dt);
 
+/// A limit cycle: an oscillation that grew from its disturbance and then settled at a nonzero
+/// amplitude, which no linear system does (its fastest-growing mode grows on). From the cycles of
+/// one channel, each from an upward crossing of the last half's mean to the next, and their
+/// amplitudes, half of each cycle's range (extremes refined by a parabola; a mean offset does not
+/// count, nor a wiggle within a cycle):
+///   - at least limit_cycle_min_cycles cycles;
+///   - the first quarter of the cycles (at least two) changes by more than limit_cycle_onset_rate
+///     in ln(amplitude) per cycle;
+///   - over the last half (at least three) the least-squares slope of ln(amplitude) is below
+///     limit_cycle_settled_rate per cycle, and the amplitudes there span less than
+///     limit_cycle_spread of their mean;
+///   - the settled amplitude is at least limit_cycle_amplitude_ratio times the first cycle's.
+/// A linear mode changes at one rate throughout, so it is never one (tested over an ensemble). A
+/// decay into a limit cycle (a large disturbance of a stable one) is not told apart from one record:
+/// a lightly damped or neutral mode left after the faster ones have decayed looks the same, so it is
+/// not reported.
+struct LimitCycle {
+  bool detected = false;
+  int cycles = 0;                // cycle amplitudes found
+  double amplitude = 0.0;        // the last half's mean (channel units)
+  double first_amplitude = 0.0;  // the first cycle's
+  double frequency = 0.0;        // rad per time unit, over the last half
+  double onset_rate = 0.0;       // ln(amplitude) per cycle over the first quarter
+  double settled_rate = 0.0;     // the least-squares slope of it over the last half
+  double settled_from = 0.0;     // the start of the last half's first cycle
+};
+inline constexpr int limit_cycle_min_cycles = 6;
+inline constexpr double limit_cycle_onset_rate = 0.03;
+inline constexpr double limit_cycle_settled_rate = 0.01;
+inline constexpr double limit_cycle_spread = 0.1;
+inline constexpr double limit_cycle_amplitude_ratio = 1.25;
+LimitCycle limit_cycle(const std::vector<double>& y, double dt);
+
 }  // namespace flutterlab::analysis

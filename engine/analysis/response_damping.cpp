@@ -8,10 +8,27 @@
 
 #include "engine/analysis/damping.hpp"
 #include "engine/case/case_section.hpp"
+#include "engine/core/format.hpp"
 #include "engine/linear_aero/wagner_finite_state.hpp"
 #include "engine/simulation/coupled_run.hpp"
 
 namespace flutterlab::analysis {
+namespace {
+// The pitch from row `first` on at every step (the rows of uniform spacing), for limit_cycle.
+std::optional<LimitCycle> pitch_limit_cycle(const simulation::TimeHistory& h, std::size_t first) {
+  if (h.size() < first + 3) return std::nullopt;
+  const double dt = h.tbar[first + 1] - h.tbar[first];
+  if (!(dt > 0.0)) return std::nullopt;
+  std::vector<double> alpha;
+  for (std::size_t i = first; i < h.size(); ++i) {
+    if (i > first && std::abs((h.tbar[i] - h.tbar[i - 1]) - dt) > 1e-9 * dt) break;
+    alpha.push_back(h.alpha_deg[i]);
+  }
+  const LimitCycle lco = limit_cycle(alpha, dt);
+  if (lco.cycles < limit_cycle_min_cycles) return std::nullopt;
+  return lco;
+}
+}  // namespace
 
 ResponseDamping response_damping(const simulation::TimeHistory& h, std::vector<std::string>& notes,
                                  double skip_tbar) {
@@ -75,7 +92,26 @@ ResponseDamping response_damping(const simulation::TimeHistory& h, std::vector<s
     d.log_decrement_growth_rate_per_tbar = ld.growth_rate;
     d.log_decrement_frequency_ratio = ld.frequency / (2.0 * 3.14159265358979323846);
   }
-  if (fit.confidence() < 0.9)
+  const std::optional<LimitCycle> lco = pitch_limit_cycle(h, first);
+  if (lco) {
+    d.limit_cycle = lco->detected;
+    if (lco->detected) {
+      d.limit_cycle_alpha_amplitude_deg = lco->amplitude;
+      d.limit_cycle_frequency_ratio = lco->frequency / (2.0 * 3.14159265358979323846);
+      d.unstable = true;
+      notes.push_back(
+          "The pitch settled into a limit cycle of " + format_figure(lco->amplitude, 3) +
+          " deg amplitude (half the peak to peak) at frequency ratio " +
+          format_figure(lco->frequency / (2.0 * 3.14159265358979323846), 3) + " from tbar " +
+          format_figure(lco->settled_from, 3) + ", after growing from " +
+          format_figure(lco->first_amplitude, 3) +
+          " deg: a nonlinear (transonic) limit-cycle oscillation, which no linear mode gives. The "
+          "equilibrium "
+          "is unstable (unstable: yes); the damped-sinusoid fit describes the limit cycle, not the "
+          "small-motion mode, so its growth rate is near zero (docs/engine.md, Limit cycles).");
+    }
+  }
+  if (fit.confidence() < 0.9 && !(lco && lco->detected))
     notes.push_back(
         "The damped-sinusoid fit explains less than 90 % of the response: treat the damping "
         "estimate with care (nonlinear or not yet settled response).");

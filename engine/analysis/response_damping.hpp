@@ -6,7 +6,10 @@
 // Summary names (docs/design.md 5): growth_rate_per_tbar (ln of amplitude per tbar; > 0 grows),
 // frequency_ratio (omega / omega_alpha), damping_ratio (-sigma / |s|), damping_fit_confidence
 // (1 - relative residual of the fit, 0..1), log_decrement_growth_rate_per_tbar and
-// log_decrement_frequency_ratio (the check), unstable (growth_rate_per_tbar > 0).
+// log_decrement_frequency_ratio (the check), unstable (growth_rate_per_tbar > 0, or a limit cycle
+// the response grew into), limit_cycle, limit_cycle_alpha_amplitude_deg and
+// limit_cycle_frequency_ratio (a response that settled at a nonzero amplitude: docs/engine.md,
+// "Limit cycles").
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +26,11 @@ struct ResponseDamping {
   std::optional<bool> unstable;
   std::optional<double> fit_confidence;
   std::optional<double> log_decrement_growth_rate_per_tbar, log_decrement_frequency_ratio;
+  // The pitch's limit cycle (analysis::limit_cycle over the whole record at every step): whether
+  // there is one (absent: fewer than limit_cycle_min_cycles cycles), its amplitude (half the peak to
+  // peak) and frequency.
+  std::optional<bool> limit_cycle;
+  std::optional<double> limit_cycle_alpha_amplitude_deg, limit_cycle_frequency_ratio;
 };
 
 /// The damping summary of a response history (at least two rows), and notes on its quality.

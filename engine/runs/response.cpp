@@ -12,6 +12,7 @@
 #include "engine/analysis/response_damping.hpp"
 #include "engine/analysis/time_resolution.hpp"
 #include "engine/case/case_fields.hpp"
+#include "engine/core/format.hpp"
 #include "engine/simulation/coupled_run.hpp"
 
 namespace flutterlab::runs {
@@ -32,12 +33,6 @@ namespace {
 bool checks_time_resolution(const Case& c) {
   return c.flow.aero_model == AeroModel::euler && c.numerics.scheme == simulation::TimeScheme::dual_time &&
          c.numerics.min_steps_per_cycle > 0;
-}
-
-std::string format_figure(double x, int digits) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", digits, x);
-  return b;
 }
 
 // The response's frequency from its history so far (nothing where the fit has no oscillatory mode or
