@@ -157,10 +157,12 @@ LimitCycle limit_cycle(const std::vector<double>& y, double dt) {
         return j > 0 && j + 1 < y.size() ? vertex(y, j, dt).second : y[j];
       };
       amplitude.push_back(0.5 * (refined(i_max) - refined(i_min)));
+      r.cycle_time.push_back(0.5 * (t_crossing.back() + t_cross));
     }
     t_crossing.push_back(t_cross);
     start = i;
   }
+  r.cycle_amplitude = amplitude;
   const int n = static_cast<int>(amplitude.size());
   r.cycles = n;
   if (n < limit_cycle_min_cycles) return r;

@@ -63,13 +63,14 @@ LogDecrement log_decrement(const std::vector<double>& y, double dt);
 /// not reported.
 struct LimitCycle {
   bool detected = false;
-  int cycles = 0;                // cycle amplitudes found
-  double amplitude = 0.0;        // the last half's mean (channel units)
-  double first_amplitude = 0.0;  // the first cycle's
-  double frequency = 0.0;        // rad per time unit, over the last half
-  double onset_rate = 0.0;       // ln(amplitude) per cycle over the first quarter
-  double settled_rate = 0.0;     // the least-squares slope of it over the last half
-  double settled_from = 0.0;     // the start of the last half's first cycle
+  int cycles = 0;                                   // cycle amplitudes found
+  double amplitude = 0.0;                           // the last half's mean (channel units)
+  double first_amplitude = 0.0;                     // the first cycle's
+  double frequency = 0.0;                           // rad per time unit, over the last half
+  double onset_rate = 0.0;                          // ln(amplitude) per cycle over the first quarter
+  double settled_rate = 0.0;                        // the least-squares slope of it over the last half
+  double settled_from = 0.0;                        // the start of the last half's first cycle
+  std::vector<double> cycle_time, cycle_amplitude;  // every cycle: its middle, its amplitude
 };
 inline constexpr int limit_cycle_min_cycles = 6;
 inline constexpr double limit_cycle_onset_rate = 0.03;

@@ -24,8 +24,9 @@ std::optional<LimitCycle> pitch_limit_cycle(const simulation::TimeHistory& h, st
     if (i > first && std::abs((h.tbar[i] - h.tbar[i - 1]) - dt) > 1e-9 * dt) break;
     alpha.push_back(h.alpha_deg[i]);
   }
-  const LimitCycle lco = limit_cycle(alpha, dt);
-  if (lco.cycles < limit_cycle_min_cycles) return std::nullopt;
+  LimitCycle lco = limit_cycle(alpha, dt);
+  for (double& t : lco.cycle_time) t += h.tbar[first];
+  lco.settled_from += h.tbar[first];
   return lco;
 }
 }  // namespace
@@ -92,7 +93,12 @@ ResponseDamping response_damping(const simulation::TimeHistory& h, std::vector<s
     d.log_decrement_growth_rate_per_tbar = ld.growth_rate;
     d.log_decrement_frequency_ratio = ld.frequency / (2.0 * 3.14159265358979323846);
   }
-  const std::optional<LimitCycle> lco = pitch_limit_cycle(h, first);
+  std::optional<LimitCycle> lco = pitch_limit_cycle(h, first);
+  if (lco) {
+    d.cycle_tbar = lco->cycle_time;
+    d.cycle_alpha_amplitude_deg = lco->cycle_amplitude;
+  }
+  if (lco && lco->cycles < limit_cycle_min_cycles) lco.reset();
   if (lco) {
     d.limit_cycle = lco->detected;
     if (lco->detected) {

@@ -14,20 +14,26 @@
 #include "engine/case/case_fields.hpp"
 #include "engine/core/format.hpp"
 #include "engine/simulation/coupled_run.hpp"
+#include "engine/simulation/table_views.hpp"
 
 namespace flutterlab::runs {
 using simulation::AeroModel;
+using simulation::axis;
 using simulation::Case;
 using simulation::CoupledRun;
 using simulation::CoupledRunOptions;
 using simulation::initial_state;
 using simulation::make_aerodynamic_model;
+using simulation::plot_view;
 using simulation::response_flap_mode;
+using simulation::ResultTable;
 using simulation::SteadyStartCache;
 using simulation::stop_alpha_rad;
 using simulation::StoppingRun;
 using simulation::surface_interval_tbar;
+using simulation::TableView;
 using simulation::TimeHistory;
+using simulation::y_line_mark;
 
 namespace {
 bool checks_time_resolution(const Case& c) {
@@ -140,6 +146,20 @@ ResponseResult simulate_response(const Case& c, const RunControl& control, Stead
         "example 1) for a response that measures the damping.");
   else
     r.damping = analysis::response_damping(h, r.notes);
+  if (r.damping.cycle_tbar.size() >= 2) {
+    ResultTable cycles{"pitch_cycles", {"tbar", "alpha_amplitude_deg"}, {}, {}};
+    for (std::size_t k = 0; k < r.damping.cycle_tbar.size(); ++k)
+      cycles.rows.push_back({r.damping.cycle_tbar[k], r.damping.cycle_alpha_amplitude_deg[k]});
+    TableView v = plot_view(
+        "Pitch amplitude per cycle (half the peak to peak): a straight line for a linear mode, "
+        "flat for a limit cycle",
+        axis("tbar", "τ̄ = ω_α t / 2π"), {axis("alpha_amplitude_deg", "pitch amplitude", "deg")});
+    v.y[0].log = true;
+    if (r.damping.limit_cycle.value_or(false))
+      v.marks = {y_line_mark("limit cycle", "limit_cycle_alpha_amplitude_deg")};
+    cycles.views = {v};
+    r.tables.push_back(std::move(cycles));
+  }
   if (checks_time_resolution(c) && r.damping.frequency_ratio && std::isfinite(*r.damping.frequency_ratio) &&
       *r.damping.frequency_ratio > 0.0) {
     const double per_cycle = r.steps_per_tbar / *r.damping.frequency_ratio;

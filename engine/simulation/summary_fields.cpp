@@ -68,7 +68,7 @@ const std::vector<SummaryField>& summary_fields() {
        "the growth rate from the logarithmic decrement of the peaks"},
       {"log_decrement_frequency_ratio", "ω/ω_α", "the frequency from the spacing of the peaks"},
       {"limit_cycle", "yes/no",
-       "whether the pitch settled at a nonzero amplitude after growing or decaying (a limit-cycle "
+       "whether the pitch grew from its disturbance and settled at a nonzero amplitude (a limit-cycle "
        "oscillation; absent: fewer than 6 cycles)"},
       {"limit_cycle_alpha_amplitude_deg", "deg", "the limit cycle's pitch amplitude, half the peak to peak"},
       {"limit_cycle_frequency_ratio", "ω/ω_α", "the limit cycle's frequency over the pitch frequency"},

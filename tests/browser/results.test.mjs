@@ -103,6 +103,30 @@ test('PNG export of a panel is a PNG of the panel\'s size; SVG export is an SVG 
   assert.match(text, /V-g \(p-k\)/);
 });
 
+// A log axis spanning less than a decade: uPlot passes null for the ticks it leaves unlabelled (the
+// tick labeller threw on them, and the plot was never drawn).
+test('a response that grows into a limit cycle draws its pitch amplitude per cycle on a log axis, the limit cycle marked', async () => {
+  const id = await post({ preset: 'open_loop_0012', overrides: { flow: { aero_model: 'euler' }, mesh: { preset: 'coarse' }, speed: { ubar: 4 },
+    numerics: { steps_per_tbar: 20, min_steps_per_cycle: 0 } } });
+  const r = await result(id);
+  assert.equal(r.summary.limit_cycle, true);
+  const errors = [];
+  const onError = (e) => errors.push(String(e));
+  b.page.on('pageerror', onError);
+  try {
+    await open(`job=${id}`);
+    const plot = b.page.locator('[data-table-plot="pitch_cycles"] .plot');
+    await plot.scrollIntoViewIfNeeded();
+    await b.page.locator('[data-table-plot="pitch_cycles"] .plot canvas').first().waitFor();
+    assert.equal(Number(await plot.getAttribute('data-points')), r.tables.pitch_cycles.rows.length, 'every cycle drawn');
+    const mark = JSON.parse(await plot.getAttribute('data-marks')).find((m) => m.label === 'limit cycle');
+    assert.equal(mark.y, r.summary.limit_cycle_alpha_amplitude_deg, 'the limit cycle at its amplitude');
+    assert.deepEqual(errors, []);
+  } finally {
+    b.page.off('pageerror', onError);
+  }
+});
+
 test('a coarse Euler response: Cp(x/c) with the hinge line and a time slider, a Mach contour picture with a colour bar', async () => {
   const id = await post({ preset: 'fig6', overrides: { kind: 'response', mesh: { preset: 'coarse' }, numerics: { max_iterations: 200 },
     timeline: { tbar_end: 0.3 }, output: { surface_every_tbar: 0.05, field_snapshots_tbar: [0.1, 0.25] } } });

@@ -44,11 +44,13 @@ export function alignOnX(sets) {
   return out;
 }
 
-/// Axis tick labels readable at any magnitude (uPlot's default rounds 1e-4 to 0).
+/// Axis tick labels readable at any magnitude (uPlot's default rounds 1e-4 to 0). A log axis passes
+/// null for the ticks it leaves unlabelled.
 function ticks(u, splits) {
   const big = Math.max(...splits.map((v) => Math.abs(v ?? 0)));
-  if (big !== 0 && (big < 1e-2 || big >= 1e6)) return splits.map((v) => (v === 0 ? '0' : v.toExponential(1)));
-  return splits.map((v) => String(Number(v.toPrecision(6))));
+  const label = big !== 0 && (big < 1e-2 || big >= 1e6) ? (v) => (v === 0 ? '0' : v.toExponential(1))
+    : (v) => String(Number(v.toPrecision(6)));
+  return splits.map((v) => (v === null || v === undefined ? '' : label(v)));
 }
 
 function width(host) {

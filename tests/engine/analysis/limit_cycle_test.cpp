@@ -69,7 +69,9 @@ TEST(LimitCycle, AnOscillationThatGrowsIntoALimitCycleIsFoundWithItsAmplitude) {
     const Record r = toward_limit_cycle(rng, a0, a_lco, 5.0 + 8.0 * u(rng));
     const an::LimitCycle lco = an::limit_cycle(r.y, r.dt);
     ASSERT_TRUE(lco.detected) << "trial " << trial << ": onset " << lco.onset_rate << ", settled "
-                              << lco.settled_rate << ", cycles " << lco.cycles << ", first " << lco.first_amplitude << ", settled at " << lco.amplitude << " (" << a_lco << ")";
+                              << lco.settled_rate << ", cycles " << lco.cycles << ", first "
+                              << lco.first_amplitude << ", settled at " << lco.amplitude << " (" << a_lco
+                              << ")";
     EXPECT_NEAR(lco.amplitude / a_lco, 1.0, 0.03) << "trial " << trial;  // the jitter is up to 2 %
   }
 }
