@@ -45,6 +45,7 @@ struct ResponseEstimate {
   double frequency_ratio = 0.0;
   double confidence = 0.0;
   double steps_per_tbar = 0.0;  // the time steps per tbar the response ran at (0: not a stepped run)
+  bool limit_cycle = false;     // it grew into a limit cycle: the growth rate is its onset's
 };
 
 struct BracketOptions {
@@ -58,6 +59,7 @@ struct BracketTrial {
   double ubar, growth_rate_per_tbar, frequency_ratio;
   double steps_per_tbar = 0.0;  // ResponseEstimate::steps_per_tbar
   int round = 0;                // the round of the search it ran in (1, 2, ...)
+  bool limit_cycle = false;     // ResponseEstimate::limit_cycle
 };
 
 struct BracketResult {

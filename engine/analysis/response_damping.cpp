@@ -104,6 +104,7 @@ ResponseDamping response_damping(const simulation::TimeHistory& h, std::vector<s
     if (lco->detected) {
       d.limit_cycle_alpha_amplitude_deg = lco->amplitude;
       d.limit_cycle_frequency_ratio = lco->frequency / (2.0 * 3.14159265358979323846);
+      d.limit_cycle_onset_growth_rate_per_tbar = lco->onset_rate * *d.limit_cycle_frequency_ratio;
       d.unstable = true;
       notes.push_back(
           "The pitch settled into a limit cycle of " + format_figure(lco->amplitude, 3) +
@@ -117,6 +118,16 @@ ResponseDamping response_damping(const simulation::TimeHistory& h, std::vector<s
           "small-motion mode, so its growth rate is near zero (docs/engine.md, Limit cycles).");
     }
   }
+  // Growing ever more slowly (on its way to a limit cycle, or beyond the record): the fit describes
+  // the end, not the small motion.
+  if (lco && !lco->detected && lco->onset_rate > limit_cycle_onset_rate &&
+      lco->settled_rate < lco->onset_rate / 3.0)
+    notes.push_back(
+        "The pitch amplitude grows ever more slowly: " + format_figure(100.0 * lco->onset_rate, 1) +
+        " % a cycle over the first quarter of its cycles, " + format_figure(100.0 * lco->settled_rate, 1) +
+        " % over the last half (amplitude-dependent, nonlinear aerodynamics, perhaps on the way "
+        "to a limit cycle). The damped-sinusoid fit describes the end of the record, not the "
+        "small motion's growth.");
   if (fit.confidence() < 0.9 && !(lco && lco->detected))
     notes.push_back(
         "The damped-sinusoid fit explains less than 90 % of the response: treat the damping "

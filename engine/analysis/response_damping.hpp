@@ -31,6 +31,9 @@ struct ResponseDamping {
   // peak) and frequency.
   std::optional<bool> limit_cycle;
   std::optional<double> limit_cycle_alpha_amplitude_deg, limit_cycle_frequency_ratio;
+  // The growth of the pitch amplitude over the first quarter of the cycles, per tbar: the small
+  // motion's growth where the fit has only the limit cycle to describe.
+  std::optional<double> limit_cycle_onset_growth_rate_per_tbar;
   // The pitch's cycles (upward crossings of the last half's mean): the middle of each, tbar, and its
   // amplitude, deg (the table "pitch_cycles").
   std::vector<double> cycle_tbar, cycle_alpha_amplitude_deg;

@@ -154,6 +154,13 @@ FlutterResult run_flutter_by_responses(const simulation::Case& case_in, const Ru
                       simulation::x_line_mark("static divergence (flap held)", "divergence_ubar_flap_held")};
   t.views[1].marks = {simulation::point_mark("flutter", "flutter_ubar", "flutter_frequency_ratio")};
   r.tables.push_back(t);
+  std::string cycling;
+  for (const analysis::BracketTrial& x : b.trials)
+    if (x.limit_cycle) cycling += (cycling.empty() ? "" : ", ") + general_text(x.ubar, 6);
+  if (!cycling.empty())
+    r.notes.push_back("the trials at Ubar " + cycling +
+                      " grew into a limit cycle: their growth rate is the onset's, over the first quarter of "
+                      "their cycles, not the fit of the settled cycle (docs/engine.md, Limit cycles)");
   int refined = 0;
   for (const analysis::BracketTrial& x : b.trials)
     refined += x.steps_per_tbar > c.numerics.steps_per_tbar + 0.5;
@@ -187,6 +194,12 @@ analysis::ResponseEstimate response_estimate(const simulation::Case& c, double u
   e.frequency_ratio = d.frequency_ratio.value_or(nan);
   e.confidence = d.fit_confidence.value_or(nan);
   e.steps_per_tbar = r.steps_per_tbar;
+  // A trial that grew into a limit cycle: the fit describes the settled cycle (growth near zero);
+  // the small motion grew at the onset's rate.
+  if (d.limit_cycle.value_or(false) && d.limit_cycle_onset_growth_rate_per_tbar) {
+    e.growth_rate_per_tbar = *d.limit_cycle_onset_growth_rate_per_tbar;
+    e.limit_cycle = true;
+  }
   return e;
 }
 

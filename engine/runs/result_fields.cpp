@@ -188,6 +188,7 @@ void response_fields(V& v, R& r) {
   v("limit_cycle", r.damping.limit_cycle);
   v("limit_cycle_alpha_amplitude_deg", r.damping.limit_cycle_alpha_amplitude_deg);
   v("limit_cycle_frequency_ratio", r.damping.limit_cycle_frequency_ratio);
+  v("limit_cycle_onset_growth_rate_per_tbar", r.damping.limit_cycle_onset_growth_rate_per_tbar);
   shock_fields(v, r.shocks);
   v.group(r.exact, [&](auto& x) {
     v("exact_growth_rate_per_tbar", x.growth_rate_per_tbar);

@@ -72,6 +72,8 @@ const std::vector<SummaryField>& summary_fields() {
        "oscillation; absent: fewer than 6 cycles)"},
       {"limit_cycle_alpha_amplitude_deg", "deg", "the limit cycle's pitch amplitude, half the peak to peak"},
       {"limit_cycle_frequency_ratio", "ω/ω_α", "the limit cycle's frequency over the pitch frequency"},
+      {"limit_cycle_onset_growth_rate_per_tbar", "1/tbar",
+       "the growth of the pitch amplitude over the first quarter of the cycles, before the limit cycle"},
       {"exact_growth_rate_per_tbar", "1/tbar",
        "growth rate of the least damped eigenvalue of the Theodorsen (R. T. Jones) system at this Ubar"},
       {"exact_frequency_ratio", "ω/ω_α", "frequency of that eigenvalue over the pitch frequency"},
