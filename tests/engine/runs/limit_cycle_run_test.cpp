@@ -15,11 +15,19 @@
 
 namespace sim = flutterlab::simulation;
 
-TEST(LimitCycleRun, TheTransonic0012GrowsIntoALimitCycle) {
+namespace {
+// The paper's NACA 0012 section with Euler aerodynamics on the coarse mesh, M 0.8, at `ubar`.
+sim::Case transonic_0012(double ubar) {
   sim::Case c = sim::find_preset("open_loop_0012")->value;
   c.flow.aero_model = sim::AeroModel::euler;
   c.mesh.preset = "coarse";
-  c.speed.ubar = 4.0;
+  c.speed.ubar = ubar;
+  return c;
+}
+}  // namespace
+
+TEST(LimitCycleRun, TheTransonic0012GrowsIntoALimitCycle) {
+  sim::Case c = transonic_0012(4.0);
   c.numerics.steps_per_tbar = 20;
   c.numerics.min_steps_per_cycle = 0;
   const sim::RunResult r = flutterlab::runs::run_case(sim::ValidatedCase::validate(c));
@@ -39,10 +47,7 @@ TEST(LimitCycleRun, TheTransonic0012GrowsIntoALimitCycle) {
 // more slowly (about 20 % a cycle at first, 2 % over the last half of 20 tbar): not yet one, and the
 // damped-sinusoid fit of the record's end (growth 0.003 per tbar) is not the small motion's growth.
 TEST(LimitCycleRun, AResponseThatGrowsEverMoreSlowlySaysSo) {
-  sim::Case c = sim::find_preset("open_loop_0012")->value;
-  c.flow.aero_model = sim::AeroModel::euler;
-  c.mesh.preset = "coarse";
-  c.speed.ubar = 2.86;
+  sim::Case c = transonic_0012(2.86);
   c.timeline.stop_alpha_deg = 20.0;
   const sim::RunResult r = flutterlab::runs::run_case(sim::ValidatedCase::validate(c));
   EXPECT_EQ(r.number("limit_cycle"), 0.0);
@@ -70,11 +75,8 @@ TEST(LimitCycleRun, ATheodorsenResponseIsNeverALimitCycle) {
 // A flutter search whose trial far above flutter grows into the limit cycle: that trial's growth
 // rate is the onset's (the fit of the settled cycle gave 0.002 per tbar), and the result says so.
 TEST(LimitCycleRun, AFlutterTrialThatGrowsIntoALimitCycleTakesItsOnsetsGrowth) {
-  sim::Case c = sim::find_preset("open_loop_0012")->value;
+  sim::Case c = transonic_0012(4.0);
   c.kind = sim::CaseKind::flutter;
-  c.flow.aero_model = sim::AeroModel::euler;
-  c.mesh.preset = "coarse";
-  c.speed.ubar = 4.0;
   c.timeline.stop_alpha_deg = 20.0;
   const sim::RunResult r = flutterlab::runs::run_case(sim::ValidatedCase::validate(c));
   const sim::ResultTable* trials = r.table("trials");
