@@ -1,6 +1,6 @@
 // Kind response reports a limit cycle where the pitch grows into one, says so where its growth slows
 // on the way, and does neither where the aerodynamics are linear. The paper's NACA 0012 section
-// (open_loop_0012) at M 0.8 with Euler aerodynamics, Ubar 4, grows from 1 deg of pitch into a transonic
+// (open_loop_0012) at M 0.85 with Euler aerodynamics, Ubar 4, grows from 1 deg of pitch into a transonic
 // limit-cycle oscillation of about 10 deg (coarse mesh; docs/engine.md, Limit cycles); the same section and
 // the 64A006 with Theodorsen's theory, at every speed of a sweep through their flutter speeds, are linear: a
 // response that grows grows on, one that decays decays, and none is a limit cycle.
@@ -16,7 +16,7 @@
 namespace sim = flutterlab::simulation;
 
 namespace {
-// The paper's NACA 0012 section with Euler aerodynamics on the coarse mesh, M 0.8, at `ubar`.
+// The paper's NACA 0012 section with Euler aerodynamics on the coarse mesh, M 0.85, at `ubar`.
 sim::Case transonic_0012(double ubar) {
   sim::Case c = sim::find_preset("open_loop_0012")->value;
   c.flow.aero_model = sim::AeroModel::euler;
