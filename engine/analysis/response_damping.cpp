@@ -123,11 +123,14 @@ ResponseDamping response_damping(const simulation::TimeHistory& h, std::vector<s
   if (lco && !lco->detected && lco->onset_rate > limit_cycle_onset_rate &&
       lco->settled_rate < lco->onset_rate / 3.0)
     notes.push_back(
-        "The pitch amplitude grows ever more slowly: " + format_figure(100.0 * lco->onset_rate, 1) +
-        " % a cycle over the first quarter of its cycles, " + format_figure(100.0 * lco->settled_rate, 1) +
-        " % over the last half (amplitude-dependent, nonlinear aerodynamics, perhaps on the way "
-        "to a limit cycle). The damped-sinusoid fit describes the end of the record, not the "
-        "small motion's growth.");
+        "The pitch amplitude grows ever more slowly: by " + format_figure(100.0 * lco->onset_rate, 1) +
+        " % a cycle over the first quarter of its cycles, " +
+        (lco->settled_rate >= 0.0
+             ? "by " + format_figure(100.0 * lco->settled_rate, 1) + " % a cycle"
+             : "then shrinking by " + format_figure(-100.0 * lco->settled_rate, 1) + " % a cycle") +
+        " over the last half (amplitude-dependent, nonlinear aerodynamics, perhaps on the way to a "
+        "limit cycle). The damped-sinusoid fit describes the end of the record, not the small "
+        "motion's growth.");
   if (fit.confidence() < 0.9 && !(lco && lco->detected))
     notes.push_back(
         "The damped-sinusoid fit explains less than 90 % of the response: treat the damping "
