@@ -77,8 +77,10 @@ void check_result_numbers(simulation::RunResult& r) {
 }
 
 void thin_history(simulation::RunResult& r, int stride) {
-  if (stride <= 1 || !r.history || r.history->size() < 3) return;
+  if (!r.history) return;
   simulation::TimeHistory& h = *r.history;
+  stride = std::max(1, stride / std::max(1, h.step_stride));  // in rows
+  if (stride <= 1 || h.size() < 3) return;
   const std::size_t n = h.size();
   auto kept = [&](std::size_t i) { return i % static_cast<std::size_t>(stride) == 0 || i + 1 == n; };
   // The shocks at the instants kept and at those of the surface pressure (its view marks them).
@@ -94,6 +96,7 @@ void thin_history(simulation::RunResult& r, int stride) {
       if (kept(i)) (*column)[w++] = (*column)[i];
     column->resize(w);
   }
+  h.step_stride *= stride;
   for (simulation::ResultTable& t : r.tables) {
     if (t.name != "shocks") continue;
     std::erase_if(t.rows, [&](const std::vector<double>& row) {

@@ -18,7 +18,8 @@ simulation::RunResult run_case(const simulation::ValidatedCase& validated, const
 /// other gets a note saying it could not be computed.
 void check_result_numbers(simulation::RunResult& r);
 
-/// output.history_stride: keeps the history's first row, every stride-th and the last, and of the
+/// output.history_stride: keeps the history's first row, every stride-th step's (of a history with
+/// TimeHistory::step_stride k, every (stride / k)-th row) and the last, and of the
 /// table "shocks" (its rows at the history's instants) the rows at the instants kept and at those of
 /// the table "surface_history" (whose view marks the shocks). The runs record
 /// and analyse every time step; only what the result carries is thinned, so no summary depends on

@@ -126,6 +126,10 @@ void CoupledRun::initialize(const structure::SectionState& state) {
   next_surface_tbar_ = 0.0;
   snapshots_.clear();
   next_snapshot_ = 0;
+  const double steps = std::ceil(2.0 * pi * options_.tbar_end / dtau_ - 1e-9);
+  record_stride_ =
+      std::max(1L, static_cast<long>(std::ceil(steps / std::max(1L, options_.max_history_rows))));
+  last_recorded_step_ = -1;
   model_->initialize(state);
   initialized_ = true;
   update_sensor();
@@ -223,7 +227,7 @@ void CoupledRun::step() {
     end_or_throw_divergence(DivergenceSource::state, what);
     return;
   }
-  record();
+  if (n_steps_ % record_stride_ == 0 || is_finished()) record();
 }
 
 void CoupledRun::end_or_throw_divergence(DivergenceSource source, const std::string& message) {
@@ -302,7 +306,7 @@ void CoupledRun::update_sensor() {
 // the trapezoid of Ch d(beta) over them, second order; the rate of one side alone makes it a one-sided
 // rule, first order in the step (docs/engine.md, "The flap's power").
 void CoupledRun::centre_last_power(double rate_after) {
-  if (!options_.record_history || history_.power_coefficient.empty() ||
+  if (!options_.record_history || last_recorded_step_ != n_steps_ || history_.power_coefficient.empty() ||
       model_->section().flap_mode() != FlapMode::driven)
     return;
   const double rate_before = model_->section_state().q_rate(2);
@@ -311,6 +315,8 @@ void CoupledRun::centre_last_power(double rate_after) {
 
 void CoupledRun::record() {
   if (!options_.record_history) return;
+  last_recorded_step_ = n_steps_;
+  history_.step_stride = static_cast<int>(record_stride_);
   const structure::SectionState& s = model_->section_state();
   const structure::AeroCoefficients a = loads();
   history_.tbar.push_back(tbar());

@@ -12,8 +12,9 @@
 // interface. Angles: radians inside, degrees in the history.
 //
 // The history (TimeHistory of run_result.hpp; the CSV header and JSON keys, in this order) is the
-// contract. One row at tbar = 0 (initialize), then one after every step (output.history_stride thins
-// the result's history after the analysis: runs::thin_history):
+// contract. One row at tbar = 0 (initialize), then one after every step (beyond
+// CoupledRunOptions::max_history_rows, every k-th; output.history_stride thins the result's history
+// after the analysis: runs::thin_history):
 //   tbar               tau / (2 pi)
 //   xi                 plunge h / b, positive down
 //   alpha_deg          pitch about the elastic axis, nose up, deg
@@ -172,6 +173,11 @@ struct CoupledRunOptions {
   double dtau = 0.0;             // time step in tau; 0 = the model's preferred step
   double sensor_x_over_c = 0.5;  // accelerometer station, fraction of chord from the leading edge
   bool record_history = true;
+  // The history in memory: one row a step up to this many rows over the run (tbar_end); beyond it
+  // every k-th step, k = ceil(steps / max_history_rows), the first and the last always
+  // (TimeHistory::step_stride says k). A million rows (about 150 MB with the shocks) is 8,300 tbar
+  // at 120 steps per tbar, 370 tbar of the explicit scheme at its 2,720 on the coarse mesh.
+  long max_history_rows = 1'000'000;
   double stop_alpha_rad = 0.0;  // > 0: is_finished() once |alpha| exceeds this (a response that has grown)
   double surface_every_tbar = 0.0;  // > 0: the table "surface_history" of Cp(x/c) every this many tbar
   std::vector<double> field_snapshots_tbar;  // flow fields at the first step at or after each instant
@@ -264,7 +270,9 @@ class CoupledRun {
   double dtau_ = 0.0;
   double tau_ = 0.0;
   long n_steps_ = 0;
-  double sensor_x_ = 0.0;  // station in semichords from midchord
+  long record_stride_ = 1;        // steps between the history's rows (max_history_rows)
+  long last_recorded_step_ = -1;  // the step of the history's last row
+  double sensor_x_ = 0.0;         // station in semichords from midchord
   SensorReadout readout_;
   SampleHook sample_hook_;
   double sample_period_tau_ = 0.0;

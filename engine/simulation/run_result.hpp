@@ -16,6 +16,7 @@ namespace flutterlab::simulation {
 /// power_coefficient = Ch d(beta)/d(tbar) with beta in radians.
 struct TimeHistory {
   std::vector<double> tbar, xi, alpha_deg, beta_deg, beta_cmd_deg, cl, cm, ch, sensor, power_coefficient;
+  int step_stride = 1;  // time steps between rows (1 but for runs beyond CoupledRunOptions::max_history_rows)
 
   std::size_t size() const { return tbar.size(); }
   /// Column names in the contract's order, paired with the columns.

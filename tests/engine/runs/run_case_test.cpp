@@ -68,6 +68,21 @@ RunResult result_with_history() {
   return r;
 }
 
+// output.history_stride counts time steps: of a history whose rows are every third step (a run
+// beyond its memory bound), stride 7 keeps every second row, and the last.
+TEST(RunCase, ThinHistoryCountsTheStrideInTimeSteps) {
+  RunResult r;
+  r.history.emplace();
+  r.history->step_stride = 3;
+  for (int i = 0; i < 11; ++i)
+    for (const auto& [name, column] : r.history->columns()) column->push_back(3.0 * i);
+  thin_history(r, 7);
+  EXPECT_EQ(r.history->tbar, (std::vector<double>{0, 6, 12, 18, 24, 30}));
+  for (const auto& [name, column] : r.history->columns()) EXPECT_EQ(column->size(), 6u) << name;
+  thin_history(r, 2);  // less than a row: nothing more
+  EXPECT_EQ(r.history->size(), 6u);
+}
+
 TEST(RunCase, ResultNumbersAreFiniteOrNotAvailableByDesign) {
   RunResult ok = result_with_history();
   ok.set("cl_max", 0.3);

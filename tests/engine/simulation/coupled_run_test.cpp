@@ -207,6 +207,38 @@ TEST(CoupledRun, DrivenFlapPowerIntegratesToTheHingeMomentsWorkOverTheSteps) {
   }
 }
 
+// The memory bound: a run of more steps than CoupledRunOptions::max_history_rows keeps every k-th
+// step (k = ceil(steps / limit)) and the last, the same rows as the full history's.
+TEST(CoupledRun, AHistoryBeyondItsRowLimitKeepsEveryKthStepAndTheLast) {
+  for (long limit : {50L, 41L, 7L}) {
+    sim::CoupledRunOptions o;
+    o.tbar_end = 1.0;
+    auto response = [&](long rows) {
+      o.max_history_rows = rows;
+      sim::CoupledRun run(sim::make_theodorsen_model(paper_64a006(60.0), 2.5, st::FlapMode::free), o);
+      st::SectionState s0;
+      s0.q(1) = 0.02;
+      run.initialize(s0);
+      run.advance_to_end();
+      return run.take_history();
+    };
+    const sim::TimeHistory full = response(1'000'000), kept = response(limit);
+    ASSERT_EQ(full.step_stride, 1);
+    const long steps = static_cast<long>(full.size()) - 1;
+    const long k = (steps + limit - 1) / limit;
+    EXPECT_EQ(kept.step_stride, k) << "limit " << limit;
+    std::vector<long> rows;
+    for (long i = 0; i <= steps; ++i)
+      if (i % k == 0 || i == steps) rows.push_back(i);
+    ASSERT_EQ(kept.size(), rows.size()) << "limit " << limit;
+    EXPECT_LE(static_cast<long>(kept.size()), limit + 2);
+    for (std::size_t j = 0; j < rows.size(); ++j) {
+      EXPECT_EQ(kept.tbar[j], full.tbar[static_cast<std::size_t>(rows[j])]);
+      EXPECT_EQ(kept.alpha_deg[j], full.alpha_deg[static_cast<std::size_t>(rows[j])]);
+    }
+  }
+}
+
 // FlapMode::spring_driven: the actuator anchors the hinge spring. Wind off, with the anchor held at
 // 2 deg from rest at 0, the flap oscillates about the static equilibrium q = (0, 0, beta_a) (K is
 // diagonal), overshooting it; the same with air (Theodorsen) the hinge moment moves the flap away
