@@ -7,6 +7,8 @@
 #include <cmath>
 #include <utility>
 
+#include "engine/core/types.hpp"
+
 namespace flutterlab::analysis {
 
 double DampingFit::confidence() const { return std::clamp(1.0 - relative_residual, 0.0, 1.0); }
@@ -142,7 +144,8 @@ LimitCycle limit_cycle(const std::vector<double>& y, double dt) {
   double centre = 0.0;
   const std::size_t half = y.size() / 2;
   for (std::size_t i = half; i < y.size(); ++i) centre += y[i] / static_cast<double>(y.size() - half);
-  std::vector<double> amplitude, t_crossing;
+  std::vector<double>& amplitude = r.cycle_amplitude;
+  std::vector<double> t_crossing;
   std::size_t start = 0;
   for (std::size_t i = 1; i < y.size(); ++i) {
     if (!(y[i - 1] < centre && y[i] >= centre)) continue;
@@ -162,7 +165,6 @@ LimitCycle limit_cycle(const std::vector<double>& y, double dt) {
     t_crossing.push_back(t_cross);
     start = i;
   }
-  r.cycle_amplitude = amplitude;
   const int n = static_cast<int>(amplitude.size());
   r.cycles = n;
   if (n < limit_cycle_min_cycles) return r;
@@ -188,7 +190,7 @@ LimitCycle limit_cycle(const std::vector<double>& y, double dt) {
   }
   r.amplitude = mean;
   r.settled_from = t_crossing[static_cast<std::size_t>(late0)];
-  r.frequency = 2.0 * 3.14159265358979323846 * late / (t_crossing.back() - r.settled_from);
+  r.frequency = 2.0 * pi * late / (t_crossing.back() - r.settled_from);
   r.detected = r.onset_rate > limit_cycle_onset_rate && std::abs(r.settled_rate) < limit_cycle_settled_rate &&
                (hi - lo) < limit_cycle_spread * mean &&
                mean > limit_cycle_amplitude_ratio * r.first_amplitude;

@@ -6,9 +6,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/number_text.hpp"
 #include "engine/analysis/damping.hpp"
 #include "engine/case/case_section.hpp"
-#include "engine/core/format.hpp"
+#include "engine/core/types.hpp"
 #include "engine/linear_aero/wagner_finite_state.hpp"
 #include "engine/simulation/coupled_run.hpp"
 
@@ -93,41 +94,39 @@ ResponseDamping response_damping(const simulation::TimeHistory& h, std::vector<s
     d.log_decrement_growth_rate_per_tbar = ld.growth_rate;
     d.log_decrement_frequency_ratio = ld.frequency / (2.0 * 3.14159265358979323846);
   }
-  std::optional<LimitCycle> lco = pitch_limit_cycle(h, first);
-  if (lco) {
-    d.cycle_tbar = lco->cycle_time;
-    d.cycle_alpha_amplitude_deg = lco->cycle_amplitude;
+  const std::optional<LimitCycle> cycles = pitch_limit_cycle(h, first);
+  if (cycles) {
+    d.cycle_tbar = cycles->cycle_time;
+    d.cycle_alpha_amplitude_deg = cycles->cycle_amplitude;
   }
-  if (lco && lco->cycles < limit_cycle_min_cycles) lco.reset();
-  if (lco) {
-    d.limit_cycle = lco->detected;
-    if (lco->detected) {
-      d.limit_cycle_alpha_amplitude_deg = lco->amplitude;
-      d.limit_cycle_frequency_ratio = lco->frequency / (2.0 * 3.14159265358979323846);
-      d.limit_cycle_onset_growth_rate_per_tbar = lco->onset_rate * *d.limit_cycle_frequency_ratio;
-      d.unstable = true;
-      notes.push_back(
-          "The pitch settled into a limit cycle of " + format_figure(lco->amplitude, 3) +
-          " deg amplitude (half the peak to peak) at frequency ratio " +
-          format_figure(lco->frequency / (2.0 * 3.14159265358979323846), 3) + " from tbar " +
-          format_figure(lco->settled_from, 3) + ", after growing from " +
-          format_figure(lco->first_amplitude, 3) +
-          " deg: a nonlinear (transonic) limit-cycle oscillation, which no linear mode gives. The "
-          "equilibrium "
-          "is unstable (unstable: yes); the damped-sinusoid fit describes the limit cycle, not the "
-          "small-motion mode, so its growth rate is near zero (docs/engine.md, Limit cycles).");
-    }
+  // Enough cycles to tell: a limit cycle or none.
+  const LimitCycle* lco = cycles && cycles->cycles >= limit_cycle_min_cycles ? &*cycles : nullptr;
+  if (lco) d.limit_cycle = lco->detected;
+  if (lco && lco->detected) {
+    const double f = lco->frequency / (2.0 * pi);  // per tbar: omega / omega_alpha
+    d.limit_cycle_alpha_amplitude_deg = lco->amplitude;
+    d.limit_cycle_frequency_ratio = f;
+    d.limit_cycle_onset_growth_rate_per_tbar = lco->onset_rate * f;
+    d.unstable = true;
+    notes.push_back("The pitch settled into a limit cycle of " + fixed_text(lco->amplitude, 3) +
+                    " deg amplitude (half the peak to peak) at frequency ratio " + fixed_text(f, 3) +
+                    " from tbar " + fixed_text(lco->settled_from, 3) + ", after growing from " +
+                    fixed_text(lco->first_amplitude, 3) +
+                    " deg: a nonlinear (transonic) limit-cycle oscillation, which no linear mode gives. The "
+                    "equilibrium is unstable (unstable: yes); the damped-sinusoid fit describes the limit "
+                    "cycle, not the small-motion mode, so its growth rate is near zero (docs/engine.md, "
+                    "Limit cycles).");
   }
   // Growing ever more slowly (on its way to a limit cycle, or beyond the record): the fit describes
   // the end, not the small motion.
   if (lco && !lco->detected && lco->onset_rate > limit_cycle_onset_rate &&
       lco->settled_rate < lco->onset_rate / 3.0)
     notes.push_back(
-        "The pitch amplitude grows ever more slowly: by " + format_figure(100.0 * lco->onset_rate, 1) +
+        "The pitch amplitude grows ever more slowly: by " + fixed_text(100.0 * lco->onset_rate, 1) +
         " % a cycle over the first quarter of its cycles, " +
         (lco->settled_rate >= 0.0
-             ? "by " + format_figure(100.0 * lco->settled_rate, 1) + " % a cycle"
-             : "then shrinking by " + format_figure(-100.0 * lco->settled_rate, 1) + " % a cycle") +
+             ? "by " + fixed_text(100.0 * lco->settled_rate, 1) + " % a cycle"
+             : "then shrinking by " + fixed_text(-100.0 * lco->settled_rate, 1) + " % a cycle") +
         " over the last half (amplitude-dependent, nonlinear aerodynamics, perhaps on the way to a "
         "limit cycle). The damped-sinusoid fit describes the end of the record, not the small "
         "motion's growth.");

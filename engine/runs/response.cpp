@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "common/number_text.hpp"
 #include "engine/analysis/closed_loop_summary.hpp"
 #include "engine/analysis/response_damping.hpp"
 #include "engine/analysis/time_resolution.hpp"
 #include "engine/case/case_fields.hpp"
-#include "engine/core/format.hpp"
 #include "engine/simulation/coupled_run.hpp"
 #include "engine/simulation/table_views.hpp"
 
@@ -99,11 +99,11 @@ ResponseResult simulate_response(const Case& c, const RunControl& control, Stead
       const int next = std::min(*needed, most_steps);
       refinement_notes.push_back(
           "numerics.min_steps_per_cycle: at " + std::to_string(steps) +
-          " steps per tbar the response's frequency ratio " + format_figure(*f, 3) + " left " +
-          format_figure(steps / *f, 1) + " steps per cycle (fewer than " +
+          " steps per tbar the response's frequency ratio " + fixed_text(*f, 3) + " left " +
+          fixed_text(steps / *f, 1) + " steps per cycle (fewer than " +
           std::to_string(c.numerics.min_steps_per_cycle) + "; BDF" + std::to_string(c.numerics.time_order) +
           " puts the frequency about " +
-          format_figure(100.0 * analysis::bdf_frequency_error(c.numerics.time_order, steps / *f), 1) +
+          fixed_text(100.0 * analysis::bdf_frequency_error(c.numerics.time_order, steps / *f), 1) +
           " % low there): run again from the start at " + std::to_string(next) + " steps per tbar");
       run_case.numerics.steps_per_tbar = next;
       shown += share * (1.0 - shown);
@@ -165,13 +165,13 @@ ResponseResult simulate_response(const Case& c, const RunControl& control, Stead
     const double per_cycle = r.steps_per_tbar / *r.damping.frequency_ratio;
     if (per_cycle < c.numerics.min_steps_per_cycle)
       r.notes.push_back(
-          "The response's frequency ratio " + format_figure(*r.damping.frequency_ratio, 3) + " leaves " +
-          format_figure(per_cycle, 1) + " time steps per cycle at " + format_figure(r.steps_per_tbar, 0) +
+          "The response's frequency ratio " + fixed_text(*r.damping.frequency_ratio, 3) + " leaves " +
+          fixed_text(per_cycle, 1) + " time steps per cycle at " + fixed_text(r.steps_per_tbar, 0) +
           " steps per tbar, fewer than "
           "numerics.min_steps_per_cycle " +
           std::to_string(c.numerics.min_steps_per_cycle) + " (BDF" + std::to_string(c.numerics.time_order) +
           "'s frequency about " +
-          format_figure(100.0 * analysis::bdf_frequency_error(c.numerics.time_order, per_cycle), 1) +
+          fixed_text(100.0 * analysis::bdf_frequency_error(c.numerics.time_order, per_cycle), 1) +
           " % low): raise numerics.steps_per_tbar.");
   }
   return r;

@@ -129,6 +129,7 @@ void CoupledRun::initialize(const structure::SectionState& state) {
   const double steps = std::ceil(2.0 * pi * options_.tbar_end / dtau_ - 1e-9);
   record_stride_ =
       std::max(1L, static_cast<long>(std::ceil(steps / std::max(1L, options_.max_history_rows))));
+  history_.step_stride = static_cast<int>(record_stride_);
   last_recorded_step_ = -1;
   model_->initialize(state);
   initialized_ = true;
@@ -316,7 +317,6 @@ void CoupledRun::centre_last_power(double rate_after) {
 void CoupledRun::record() {
   if (!options_.record_history) return;
   last_recorded_step_ = n_steps_;
-  history_.step_stride = static_cast<int>(record_stride_);
   const structure::SectionState& s = model_->section_state();
   const structure::AeroCoefficients a = loads();
   history_.tbar.push_back(tbar());

@@ -175,8 +175,9 @@ struct CoupledRunOptions {
   bool record_history = true;
   // The history in memory: one row a step up to this many rows over the run (tbar_end); beyond it
   // every k-th step, k = ceil(steps / max_history_rows), the first and the last always
-  // (TimeHistory::step_stride says k). A million rows (about 150 MB with the shocks) is 8,300 tbar
-  // at 120 steps per tbar, 370 tbar of the explicit scheme at its 2,720 on the coarse mesh.
+  // (TimeHistory::step_stride says k). A row is 10 doubles, 80 bytes, and an Euler run's shocks row
+  // about as much again (3 doubles in a vector of its own): a million rows, about 160 MB, is 8,300
+  // tbar at 120 steps per tbar, 370 tbar of the explicit scheme at its 2,720 on the coarse mesh.
   long max_history_rows = 1'000'000;
   double stop_alpha_rad = 0.0;  // > 0: is_finished() once |alpha| exceeds this (a response that has grown)
   double surface_every_tbar = 0.0;  // > 0: the table "surface_history" of Cp(x/c) every this many tbar
