@@ -1640,6 +1640,10 @@ components:
             max_time_steps:
               type: number
               description: a job's budget of time steps over all its runs
+            max_result_rows:
+              type: number
+              description: rows of a result's history (kinds forced, response, closed_loop; about 200 bytes of JSON each);
+                past it a case is refused with 422 naming output.history_stride and the stride that fits
             max_reading_connections:
               type: integer
               description: connections that may wait for or read a request at once; past it the oldest is closed
@@ -2520,7 +2524,8 @@ components:
             history_stride:
               description: "Keep every n-th time step in the result's history (the first and the last always) and the table
                 shocks at the same instants. Runs record and analyse every step: no summary figure depends on
-                it. Unit: steps."
+                it. A server refuses a result of more rows than its limit (GET /v1/health:
+                limits.max_result_rows, 250,000 by default), saying the stride that fits. Unit: steps."
               type: integer
               minimum: 1
               maximum: 100000

@@ -518,7 +518,8 @@ std::vector<FieldSpec> make_case_fields() {
       number("output.history_stride", &Case::output, &OutputSpec::history_stride, "steps", between(1, 100000),
              "Keep every n-th time step in the result's history (the first and the last always) and the "
              "table shocks at the same instants. Runs record and analyse every step: no summary "
-             "figure depends on it."));
+             "figure depends on it. A server refuses a result of more rows than its limit (GET /v1/health: "
+             "limits.max_result_rows, 250,000 by default), saying the stride that fits."));
   f.push_back(number(
       "output.surface_every_tbar", &Case::output, &OutputSpec::surface_every_tbar, "tbar", between(0, 1000),
       "Euler response and closed_loop: keep the surface Cp(x/c) every this many tbar, at the first time "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -116,8 +117,9 @@ mesh::SectionPose start_pose(const Case& c) {
 }
 
 /// One coupled run (a response, a flutter trial or a closed loop) of case `run`, its steady start
-/// not counted.
-void add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bound, WorkEstimate& e) {
+/// not counted. Returns the steps of the run whose history a result would return (a response's
+/// run at a finer step, numerics.min_steps_per_cycle, at most most_refinement times them).
+double add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bound, WorkEstimate& e) {
   std::vector<std::string> step_fields = {"timeline.tbar_end"};
   if (closed_loop)
     step_fields.insert(step_fields.end(), {"controller.sample_period_tau", "sensor.filter_steps_per_sample"});
@@ -129,7 +131,7 @@ void add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bound
     const double n = coupled_steps(tbar_end, dtau, closed_loop);
     e.time_steps += n;
     add(e, std::string(simulation::to_string(run.flow.aero_model)) + " time steps", 0.0, n, 0.0, step_fields);
-    return;
+    return n;
   }
   const double nodes = static_cast<double>(simulation::effective_mesh_node_count(run.mesh));
   const int steps_per_tbar = run.numerics.steps_per_tbar;
@@ -137,6 +139,7 @@ void add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bound
     const double preferred = simulation::euler_preferred_dtau(true, steps_per_tbar, 0.0);
     const double dtau = closed_loop ? closed_loop_time_step(run, preferred) : preferred;
     const double n = coupled_steps(tbar_end, dtau, closed_loop);
+    double kept_steps = n;
     e.time_steps += n;
     std::vector<std::string> fields = step_fields;
     fields.insert(fields.end(), {"numerics.steps_per_tbar", "numerics.subiterations"});
@@ -152,13 +155,14 @@ void add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bound
       fields.push_back("numerics.min_steps_per_cycle");
       add(e, "time steps run again to resolve the response", nodes, again,
           iteration_stages(run) * run.numerics.subiterations, with_mesh(fields));
+      kept_steps = most_refinement * n;
     }
     // EulerAeroModel::step_dual_time measures dQ/dq at steps 0 and 1 and at every steps_per_tbar-th.
     const double measurements =
         n < 1.0 ? 0.0 : std::min(n, 2.0) + std::floor((n - 1.0) / std::max(1, steps_per_tbar));
     add(e, "load response", nodes, measurements, load_response_stages,
         with_mesh({"timeline.tbar_end", "numerics.steps_per_tbar"}));
-    return;
+    return kept_steps;
   }
   // Explicit: the coupled step from the bounded stable step, and its sub-steps.
   e.explicit_bound = true;
@@ -172,6 +176,7 @@ void add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bound
   fields.insert(fields.end(), {"numerics.cfl_explicit", "flow.mach", "speed.ubar"});
   add(e, "time steps", nodes, n * simulation::euler_explicit_substeps(dtau, stable), stages_per_rk5,
       with_mesh(fields));
+  return n;
 }
 
 void add_steady_start(const Case& c, WorkEstimate& e) {
@@ -223,7 +228,8 @@ void add_flutter(const Case& c, ExplicitStepBound& bound, WorkEstimate& e) {
       2.0 * c.numerics.max_iterations, iteration_stages(c), with_mesh({"numerics.max_iterations"}), 2.0);
 }
 
-void add_forced(const Case& c, WorkEstimate& e) {
+/// Kind forced; returns its time steps.
+double add_forced(const Case& c, WorkEstimate& e) {
   const double nodes = static_cast<double>(simulation::effective_mesh_node_count(c.mesh));
   add_steady_start(c, e);
   e.runs += 1.0;
@@ -232,7 +238,7 @@ void add_forced(const Case& c, WorkEstimate& e) {
     e.time_steps += n;
     add(e, "time steps", nodes, n, iteration_stages(c) * c.numerics.subiterations,
         with_mesh({"motion.cycles", "numerics.steps_per_tbar", "numerics.subiterations"}));
-    return;
+    return n;
   }
   e.explicit_bound = true;
   ExplicitStepBound bound(c);
@@ -245,9 +251,28 @@ void add_forced(const Case& c, WorkEstimate& e) {
   e.time_steps += n;
   add(e, "time steps", nodes, n, stages_per_rk5,
       with_mesh({"motion.cycles", "motion.reduced_frequency", "numerics.cfl_explicit", "flow.mach"}));
+  return n;
 }
 
 }  // namespace
+
+double history_rows_of(double steps, int stride, double record_limit) {
+  if (!(steps > 0.0)) return 1.0;
+  // k = ceil(steps / record_limit); rows at steps 0, k, 2k, ... and the last.
+  const double k = std::max(1.0, std::ceil(steps / record_limit));
+  const double recorded = std::floor(steps / k) + 1.0 + (std::fmod(steps, k) != 0.0 ? 1.0 : 0.0);
+  // thin_history: every (stride / k)-th row and the last.
+  const double every = std::max(1.0, std::floor(std::max(1, stride) / k));
+  if (every <= 1.0 || recorded < 3.0) return recorded;
+  return std::floor((recorded - 1.0) / every) + 1.0 + (std::fmod(recorded - 1.0, every) != 0.0 ? 1.0 : 0.0);
+}
+
+double history_rows_of(const Case& c, double steps, int stride) {
+  const double limit = c.kind == CaseKind::forced
+                           ? std::numeric_limits<double>::infinity()
+                           : static_cast<double>(simulation::CoupledRunOptions{}.max_history_rows);
+  return history_rows_of(steps, stride, limit);
+}
 
 WorkEstimate estimate_work(const Case& c) {
   WorkEstimate e;
@@ -259,17 +284,21 @@ WorkEstimate estimate_work(const Case& c) {
           c.numerics.max_iterations, iteration_stages(c), with_mesh({"numerics.max_iterations"}));
       break;
     case CaseKind::forced:
-      add_forced(c, e);
+      e.history_steps = add_forced(c, e);
+      e.history_fields = {"output.history_stride", "motion.cycles", "numerics.steps_per_tbar"};
       break;
     case CaseKind::response:
       if (c.flow.aero_model == AeroModel::euler) add_steady_start(c, e);
       if (c.flow.aero_model == AeroModel::euler_rom) add_rom_identification(c, e);
-      add_coupled_run(c, false, bound, e);
+      e.history_steps = add_coupled_run(c, false, bound, e);
+      e.history_fields = {"output.history_stride", "timeline.tbar_end", "numerics.steps_per_tbar"};
       break;
     case CaseKind::closed_loop:
       if (c.flow.aero_model == AeroModel::euler) add_steady_start(c, e);
       if (c.flow.aero_model == AeroModel::euler_rom) add_rom_identification(c, e);
-      add_coupled_run(c, true, bound, e);
+      e.history_steps = add_coupled_run(c, true, bound, e);
+      e.history_fields = {"output.history_stride", "timeline.tbar_end", "controller.sample_period_tau",
+                          "sensor.filter_steps_per_sample"};
       break;
     case CaseKind::aero_rom:
       e.runs = 1.0;
@@ -290,6 +319,8 @@ WorkEstimate estimate_work(const Case& c) {
     }
   }
   for (const WorkTerm& t : e.terms) e.node_updates += t.node_updates();
+  if (!e.history_fields.empty())
+    e.history_rows = history_rows_of(c, e.history_steps, c.output.history_stride);
   const bool uses_mesh =
       std::any_of(e.terms.begin(), e.terms.end(), [](const WorkTerm& t) { return t.nodes > 0.0; });
   e.mesh_nodes = uses_mesh ? static_cast<double>(simulation::effective_mesh_node_count(c.mesh)) : 0.0;

@@ -48,6 +48,13 @@
 // Everything here is an upper bound: steady solves stop at their residual drop, responses and closed
 // loops at timeline.stop_alpha_deg, flutter searches after fewer trials. It is exact for the time
 // steps of a run that goes to timeline.tbar_end.
+//
+// The result's size: kinds forced, response and closed_loop return the history of their run, one
+// row per kept step (about 200 bytes of JSON each). history_rows is the rows of that history, from
+// the run's steps as CoupledRun records them (every k-th beyond CoupledRunOptions::max_history_rows;
+// kind forced records every step) and runs::thin_history keeps them (output.history_stride); a response that
+// may run again at a finer step (numerics.min_steps_per_cycle) counts that run's most_refinement times the
+// steps.
 #include <string>
 #include <vector>
 
@@ -72,6 +79,10 @@ struct WorkEstimate {
   double runs = 0.0;        // the runs the kind makes (trials, sweep points, map points x seeds)
   double mesh_nodes = 0.0;  // ni x nj of the case's mesh (0 when no run of the case uses it)
   bool explicit_bound = false;  // the explicit scheme's step count is a bound from the mesh (**)
+  double history_rows = 0.0;    // rows of the result's history (0: the kind returns none)
+  double history_steps = 0.0;   // time steps of the run whose history the result returns
+  /// The case fields the history's rows grow with, output.history_stride first.
+  std::vector<std::string> history_fields;
   /// The case fields the estimate grows with, those of the largest term first (a server's 422 names them).
   std::vector<std::string> fields;
   std::vector<WorkTerm> terms;
@@ -80,5 +91,12 @@ struct WorkEstimate {
 /// The estimate of a valid case (simulation::validate empty; throws InvalidInput like the runs on
 /// fields they cannot use).
 WorkEstimate estimate_work(const simulation::Case& c);
+
+/// Rows of a result's history of a run of `steps` time steps at output.history_stride `stride`:
+/// the rows the run records (its first, every k-th step, the last; k = ceil(steps / record_limit),
+/// CoupledRun's bound, or 1 for kind forced, which records every step) that runs::thin_history keeps.
+double history_rows_of(double steps, int stride, double record_limit);
+/// history_rows_of for the case's kind: kind forced records every step, the others as CoupledRun.
+double history_rows_of(const simulation::Case& c, double steps, int stride);
 
 }  // namespace flutterlab::runs

@@ -70,6 +70,7 @@ void register_catalog_routes(GuardedServer& server, RouteContext& ctx) {
                  {"max_mesh_nodes", l.max_mesh_nodes},
                  {"max_node_updates", l.max_node_updates},
                  {"max_time_steps", l.max_time_steps},
+                 {"max_result_rows", l.max_result_rows},
                  {"max_tbar_end", l.max_tbar_end},
                  {"max_sync_tbar_end", l.max_sync_tbar_end},
                  {"max_event_streams", ctx.options->max_event_streams},

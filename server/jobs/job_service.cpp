@@ -41,6 +41,25 @@ void check_limits(const simulation::ValidatedCase& validated, const ServiceLimit
     refuse("this job would take up to " + general_text(w.time_steps) + " time steps (" +
            general_text(w.runs) + " runs), past this server's budget of " +
            general_text(limits.max_time_steps));
+  if (w.history_rows > limits.max_result_rows) {
+    // The smallest stride whose history fits (rows fall with the stride; a search from the ratio).
+    const int stride_max = 100'000;  // output.history_stride's range
+    int fits = std::max(c.output.history_stride, static_cast<int>(w.history_steps / limits.max_result_rows));
+    while (fits < stride_max && runs::history_rows_of(c, w.history_steps, fits) > limits.max_result_rows)
+      ++fits;
+    const std::string fix = runs::history_rows_of(c, w.history_steps, fits) <= limits.max_result_rows
+                                ? "; output.history_stride " + std::to_string(fits) + " or more fits"
+                                : "; no output.history_stride fits, shorten the run";
+    const std::string what = "the result's history would hold " + general_text(w.history_rows) + " rows (" +
+                             general_text(w.history_steps) + " time steps at output.history_stride " +
+                             std::to_string(c.output.history_stride) + "), past this server's limit of " +
+                             general_text(limits.max_result_rows) + fix;
+    errors.push_back({w.history_fields.front(), what});
+    for (std::size_t i = 1; i < w.history_fields.size(); ++i)
+      errors.push_back(
+          {w.history_fields[i], "the result's history grows with it (see " + w.history_fields.front() + ")"});
+    throw InvalidInput(std::move(errors));
+  }
 }
 
 JobService::JobService(store::JobStore& store, Executor& executor, JobEvents& events,

@@ -21,13 +21,18 @@ struct ServiceLimits {
   // on one core) and time steps of all runs (a Theodorsen step takes about a microsecond).
   double max_node_updates = 1e12;
   double max_time_steps = 1e9;
+  // Rows of a result's history (kinds forced, response, closed_loop: runs::estimate_work's
+  // history_rows). A row is about 200 bytes of JSON: 250,000 rows, some 50 MB, is what a browser
+  // still draws; past it the case is refused, saying the output.history_stride that fits.
+  double max_result_rows = 250'000;
   double max_tbar_end = 400.0;      // simulated time of a queued job
   double max_sync_tbar_end = 60.0;  // simulated time of a synchronous run
   double sync_wall_seconds = 10.0;  // a synchronous run taking longer is stopped
 };
 
 /// Throws InvalidInput naming the field when the case asks for more than the limits allow: the
-/// mesh, the simulated time, and the whole job's work (naming the fields it grows with).
+/// mesh, the simulated time, the whole job's work (naming the fields it grows with) and the rows of
+/// its result's history (naming output.history_stride and the stride that fits).
 void check_limits(const simulation::ValidatedCase& c, const ServiceLimits& limits);
 
 struct Submission {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "engine/case/case_fields.hpp"
@@ -199,6 +200,76 @@ TEST(WorkEstimate, ExplicitStepCountIsAnUpperBoundNotFarAboveTheRun) {
   const double at_rest = estimate_work(euler).time_steps;
   euler.initial.alpha_deg = 1e-9;
   EXPECT_NEAR(estimate_work(euler).time_steps / at_rest, 1.0, 1e-3);
+}
+
+// The rows of a result's history, written out here as the two rules say (the test's own oracle): the
+// run records steps 0, k, 2k, ... and its last (k = ceil(steps / limit)); thin_history keeps rows 0,
+// s, 2s, ... and the last, s = max(1, stride / k).
+double rows_by_the_rules(long steps, int stride, long limit) {
+  const long k = std::max(1L, (steps + limit - 1) / limit);
+  std::vector<long> recorded;
+  for (long i = 0; i <= steps; ++i)
+    if (i % k == 0 || i == steps) recorded.push_back(i);
+  const long s = std::max(1L, stride / k);
+  if (s <= 1 || recorded.size() < 3) return static_cast<double>(recorded.size());
+  double kept = 0.0;
+  for (std::size_t r = 0; r < recorded.size(); ++r)
+    if (r % s == 0 || r + 1 == recorded.size()) kept += 1.0;
+  return kept;
+}
+
+TEST(WorkEstimate, HistoryRowsFollowTheRecordingAndTheStrideRules) {
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<long> steps_of(0, 5000);
+  std::uniform_int_distribution<int> stride_of(1, 400);
+  std::uniform_int_distribution<long> limit_of(50, 6000);
+  for (int trial = 0; trial < 400; ++trial) {
+    const long steps = steps_of(rng), limit = limit_of(rng);
+    const int stride = trial % 4 == 0 ? 1 : stride_of(rng);
+    EXPECT_EQ(history_rows_of(static_cast<double>(steps), stride, static_cast<double>(limit)),
+              rows_by_the_rules(steps, stride, limit))
+        << steps << " steps, stride " << stride << ", limit " << limit;
+  }
+  // The server's own bound: CoupledRun keeps every k-th step beyond a million.
+  for (long steps : {999'999L, 1'000'000L, 1'000'001L, 2'500'003L})
+    for (int stride : {1, 2, 3, 7})
+      EXPECT_EQ(history_rows_of(preset("fig4"), static_cast<double>(steps), stride),
+                rows_by_the_rules(steps, stride, 1'000'000))
+          << steps << " " << stride;
+}
+
+// The estimate's rows are the rows the result's history has, for runs that go to tbar_end: Theodorsen
+// responses and closed loops (CoupledRun) over generated timelines and strides, and an Euler forced
+// run (which records every step itself).
+TEST(WorkEstimate, HistoryRowsAreThoseOfTheResult) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> tbar_of(0.3, 7.0);
+  const int strides[] = {1, 2, 3, 7, 10, 64, 1000};
+  for (int trial = 0; trial < 14; ++trial) {
+    Case c = preset(trial % 2 == 0 ? "open_loop_64a006" : "fig4");
+    c.flow.aero_model = AeroModel::theodorsen;
+    c.timeline.tbar_end = tbar_of(rng);
+    c.output.history_stride = strides[trial % 7];
+    const simulation::RunResult r = run_case(simulation::ValidatedCase::validate(c));
+    ASSERT_EQ(r.number("stopped_by_amplitude"), 0.0) << trial;
+    const WorkEstimate e = estimate_work(c);
+    EXPECT_EQ(e.history_rows, static_cast<double>(r.history->size()))
+        << c.timeline.tbar_end << " tbar at stride " << c.output.history_stride;
+    EXPECT_EQ(e.history_fields.front(), "output.history_stride");
+  }
+  Case forced = preset("agard_ct5");
+  forced.mesh.preset = "coarse";
+  forced.numerics.max_iterations = 100;
+  forced.numerics.steps_per_tbar = 12;
+  forced.motion.cycles = 1.5;
+  forced.output.history_stride = 5;
+  const simulation::RunResult r = run_case(simulation::ValidatedCase::validate(forced));
+  EXPECT_EQ(estimate_work(forced).history_rows, static_cast<double>(r.history->size()));
+  // Kinds without a history.
+  EXPECT_EQ(estimate_work(preset("naca0012_m080_a125")).history_rows, 0.0);
+  Case flutter = preset("open_loop_64a006");
+  flutter.kind = CaseKind::flutter;
+  EXPECT_EQ(estimate_work(flutter).history_rows, 0.0);
 }
 
 }  // namespace
