@@ -83,27 +83,40 @@ void EulerSolver::set_pose(const SectionPose& pose) {
   coarse_.set_positions(x_);
 }
 
-void EulerSolver::check_state(const std::string& when) const {
-  auto bad = [&](std::size_t n) {
-    const double rho = U_[n][0], p = pressure(U_[n]);
-    return !(rho > 0.0) || !(p > 0.0) || !std::isfinite(U_[n][1]) || !std::isfinite(U_[n][2]);
-  };
+namespace {
+bool unphysical(const Conserved& U) {
+  const double rho = U[0], p = pressure(U);
+  return !(rho > 0.0) || !(p > 0.0) || !std::isfinite(U[1]) || !std::isfinite(U[2]);
+}
+}  // namespace
+
+bool EulerSolver::has_unphysical_node() const { return std::any_of(U_.begin(), U_.end(), unphysical); }
+
+std::string EulerSolver::unphysical_nodes_text(const std::vector<Vec2>& x) const {
   std::size_t first = U_.size(), count = 0;
   for (std::size_t n = 0; n < U_.size(); ++n)
-    if (bad(n)) {
+    if (unphysical(U_[n])) {
       if (first == U_.size()) first = n;
       ++count;
     }
-  if (count == 0) return;
-  // Where it started is lost once the coarse levels' corrections have spread it, so say how many
-  // nodes are bad: the first in index order (often node 0, the trailing edge) need not be the source.
+  if (count == 0) return {};
   const std::size_t n = first;
   const std::size_t ni = static_cast<std::size_t>(mesh_.ni());
-  throw DivergenceError("the flow diverged " + when + " at " + std::to_string(count) + " of " +
-                        std::to_string(U_.size()) + " nodes, the first node " + std::to_string(n) + " (i " +
-                        std::to_string(n % ni) + ", j " + std::to_string(n / ni) + ", x " +
-                        general_text(x_[n].x(), 6) + ", y " + general_text(x_[n].y(), 6) + "): density " +
-                        general_text(U_[n][0], 6) + ", pressure " + general_text(pressure(U_[n]), 6) +
+  return std::to_string(count) + " of " + std::to_string(U_.size()) + " nodes, the first node " +
+         std::to_string(n) + " (i " + std::to_string(n % ni) + ", j " + std::to_string(n / ni) +
+         (n / ni == 0 ? ", on the airfoil" : "") + ", x " + general_text(x[n].x(), 6) + ", y " +
+         general_text(x[n].y(), 6) + "): density " + general_text(U_[n][0], 6) + ", pressure " +
+         general_text(pressure(U_[n]), 6);
+}
+
+void EulerSolver::check_state(const std::string& when, const std::string& where_it_began) const {
+  const std::string bad = unphysical_nodes_text(x_);
+  if (bad.empty()) return;
+  // Where it started is lost once the coarse levels' corrections have spread it, so say how many
+  // nodes are bad: the first in index order (often node 0, the trailing edge) need not be the
+  // source. A dual-time step says where its iterations first left a node unphysical.
+  throw DivergenceError("the flow diverged " + when + " at " + bad +
+                        (where_it_began.empty() ? "" : "; it began " + where_it_began) +
                         "; try a smaller numerics.cfl, fewer numerics.multigrid_levels, a finer mesh or "
                         "more shock dissipation (numerics.k2 1)");
 }

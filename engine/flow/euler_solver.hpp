@@ -238,8 +238,11 @@ class EulerSolver {
   SectionLoads loads() const;
   std::vector<SurfacePoint> surface() const;
 
-  /// Throws DivergenceError naming node, position and `when` if the state has NaN or p, rho <= 0.
-  void check_state(const std::string& when) const;
+  /// Throws DivergenceError naming node, position and `when` (and `where_it_began`, if given) if
+  /// the state has NaN or p, rho <= 0.
+  void check_state(const std::string& when, const std::string& where_it_began = {}) const;
+  /// Whether some node's state has NaN or p, rho <= 0 (what check_state throws on).
+  bool has_unphysical_node() const;
 
  private:
   /// f(n0, n1) over the fine mesh's nodes, split by grid rows on options().parallel.
@@ -253,10 +256,13 @@ class EulerSolver {
   };
   /// The sub-iterations of a dual-time step on U_ (the rest of the state unchanged); `level` gets
   /// the old level and the new mesh. `predict`: start from the extrapolation 2 U_n - U_n-1 when
-  /// SolverOptions::dual_time_extrapolate asks for it.
+  /// SolverOptions::dual_time_extrapolate asks for it. Where the iterations first left a node
+  /// unphysical goes to first_unphysical_.
   InnerConvergence dual_time_subiterations(double dt, const InnerIterations& inner,
                                            const SubiterationCallback& on_sub, DualTimeLevel& level,
                                            bool predict);
+  /// The unphysical nodes (check_state's text) of the state on node positions x; empty if none.
+  std::string unphysical_nodes_text(const std::vector<Vec2>& x) const;
   SectionLoads loads_of(const std::vector<Conserved>& U, const std::vector<Vec2>& x,
                         const SectionPose& pose) const;
   void update_farfield_vortex();
@@ -264,6 +270,7 @@ class EulerSolver {
   SteadyResult iterate_steady(const SteadyControls& controls, const RunControl& control);
   int steady_iterations_done_ = 0;      // of the steady attempt running or last run
   int steady_coarse_levels_ = -1;       // coarse levels a steady iteration uses (-1: all)
+  std::string first_unphysical_;        // a dual-time step: where its iterations first left a node unphysical
   double steady_cfl_limit_ = 0.0;       // the steady Courant number after its ramp (0: options_.cfl)
   double steady_progress_floor_ = 0.0;  // the fraction a steady solve's attempts have reported
   double steady_cfl_ = 0.0;             // the steady iterations' Courant number now (0: options_.cfl)

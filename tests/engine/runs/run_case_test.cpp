@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -110,6 +111,37 @@ TEST(RunCase, ResultNumbersAreFiniteOrNotAvailableByDesign) {
   check_result_numbers(failed);
   ASSERT_EQ(failed.notes.size(), 1u);
   EXPECT_NE(failed.notes[0].find("growth_rate_per_tbar"), std::string::npos) << failed.notes[0];
+}
+
+// A dual-time step whose flow fails says where its iterations first left a node unphysical, before
+// the multigrid's corrections spread it to every node: for the class of pitching airfoils driven
+// past what the flow can carry (the coarse mesh, 15 deg at k 0.0814, M 0.75 to 0.85), the final
+// state has every node bad and the place it began a few nodes at or next to the airfoil.
+TEST(RunCase, AFailedDualTimeStepSaysWhereItsIterationsFirstLostANode) {
+  for (double mach : {0.75, 0.8, 0.85}) {
+    simulation::Case c = simulation::find_preset("agard_ct5")->value;
+    c.mesh.preset = "coarse";
+    c.flow.mach = mach;
+    c.motion.pitch_amplitude_deg = 15.0;
+    c.motion.cycles = 1.0;
+    try {
+      run_case(simulation::ValidatedCase::validate(c));
+      ADD_FAILURE() << "M " << mach << ": the run was expected to fail";
+    } catch (const DivergenceError& e) {
+      const std::string m = e.what();
+      const std::size_t began = m.find("it began in its iteration ");
+      ASSERT_NE(began, std::string::npos) << m;
+      int iteration = 0, bad = 0, nodes = 0, i = 0, j = 0;
+      ASSERT_EQ(std::sscanf(m.c_str() + began,
+                            "it began in its iteration %d, at %d of %d nodes, the first node %*d (i %d, j %d",
+                            &iteration, &bad, &nodes, &i, &j),
+                5)
+          << m;
+      EXPECT_EQ(nodes, 64 * 16) << m;
+      EXPECT_LE(bad, nodes / 50) << m;  // local: a few nodes
+      EXPECT_LE(j, 2) << m;             // at the airfoil, where the shock stands
+    }
+  }
 }
 
 }  // namespace
