@@ -13,6 +13,8 @@ namespace flutterlab::app {
 namespace {
 /// The executor the options name: the local worker pool, or Slurm job arrays.
 std::unique_ptr<jobs::Executor> make_executor(const ServerOptions& o, jobs::ExecutorContext ctx) {
+  ctx.write_result = o.write_result;
+  ctx.storage_retry_seconds = o.storage_retry_seconds;
   if (o.executor == "slurm") return std::make_unique<jobs::SlurmExecutor>(std::move(ctx), o.slurm);
   return std::make_unique<jobs::LocalPoolExecutor>(std::move(ctx), o.workers);
 }

@@ -22,6 +22,9 @@ struct ServerOptions : http::HttpOptions {
   double lease_seconds = 30.0;
   std::string executor = "local";  // local: the worker pool; slurm: job arrays (issue 8)
   server::SlurmOptions slurm;      // with executor slurm
+  // A result the disk refuses is tried again for this long (jobs::ExecutorContext).
+  double storage_retry_seconds = 600.0;
+  jobs::ExecutorContext::WriteResult write_result = jobs::write_result;  // tests put a full disk here
 };
 
 class App {

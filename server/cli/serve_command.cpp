@@ -53,6 +53,8 @@ app::ServerOptions parse_serve_options(const Args& args) {
       o.token = value();
     else if (a == "--max-queued")
       o.limits.max_queued = static_cast<std::size_t>(parse_int(a, value(), 1, 1000000));
+    else if (a == "--storage-retry-seconds")
+      o.storage_retry_seconds = parse_int(a, value(), 0, 86400);
     else if (a == "--http-threads")
       o.http_threads = parse_int(a, value(), 2, 256);
     else if (a == "--access-log")
@@ -123,11 +125,13 @@ int serve_command(const Args& args) {
              "N]\n"
              "                        [--max-event-streams N] [--header-timeout S] [--body-timeout S] "
              "[--access-log]\n"
+             "                        [--storage-retry-seconds S]\n"
              "                        [--executor local|slurm --shared-dir D [--partition P] [--account A]\n"
              "                         [--array-parallel K] [--time-limit T] [--flutterlab-binary PATH]]\n"
              "  the REST API (/v1), the job queue and the web pages; defaults: 127.0.0.1:8080, data in "
              "./var,\n"
-             "  1 worker, 16 HTTP threads, 8 event streams, 5 s for the headers, 10 s for the body.\n"
+             "  1 worker, 16 HTTP threads, 8 event streams, 5 s for the headers, 10 s for the body,\n"
+             "  600 s of trying again to store a result the disk refuses.\n"
              "  Limits and what is refused: docs/api.md\n";
       return 0;
     }

@@ -12,6 +12,7 @@
 #include "engine/core/progress.hpp"
 #include "engine/simulation/run_result.hpp"
 #include "server/jobs/job_events.hpp"
+#include "server/jobs/result_files.hpp"
 #include "server/store/job_store.hpp"
 
 namespace flutterlab::jobs {
@@ -27,6 +28,13 @@ struct ExecutorContext {
   JobRunner runner;
   std::string owner;            // this process's lease owner, see process_owner_id()
   double lease_seconds = 30.0;  // a lease not renewed for this long is taken back
+  // Writes a job's result file: jobs::write_result (tests put a full disk here).
+  using WriteResult = std::function<StoredFile(const std::filesystem::path& data_dir,
+                                               const std::string& input_hash, const std::string& text)>;
+  WriteResult write_result = jobs::write_result;
+  // A result that cannot be written (a full disk) is tried again, 1, 2, 4, ... 30 s apart, for
+  // this long before its job fails; the job says so in its progress meanwhile.
+  double storage_retry_seconds = 600.0;
 };
 
 struct ExecutorStatus {

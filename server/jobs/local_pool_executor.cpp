@@ -182,9 +182,9 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
       const std::string text = run_to_result_text(ctx_.runner, c, control);
       StoredFile f;
       try {
-        f = write_result(ctx_.data_dir, job.input_hash, text);  // 1. the file, whole
-      } catch (const std::exception& e) {
-        fail(JobError{"storage", std::string("the result could not be stored: ") + e.what(), ""});
+        f = store_result(job, text, *running);  // 1. the file, whole
+      } catch (const StorageFailed& e) {
+        fail(JobError{"storage", e.what(), ""});
         forget(job.id);
         return;
       }
@@ -213,6 +213,39 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
   forget(job.id);
 }
 
+StoredFile LocalPoolExecutor::store_result(const JobRecord& job, const std::string& text,
+                                           const Running& running) {
+  const auto start = std::chrono::steady_clock::now();
+  double wait = 1.0;
+  for (;;) {
+    std::string error;
+    try {
+      return ctx_.write_result(ctx_.data_dir, job.input_hash, text);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (waited >= ctx_.storage_retry_seconds)
+      throw StorageFailed("the result could not be stored: " + error + " (tried for " +
+                          std::to_string(static_cast<long>(std::lround(waited))) + " s)");
+    std::cerr << "flutterlab: job " << job.id << ": the result could not be stored: " << error << "\n";
+    try {  // the job says why it waits (advisory: the store may be on the same full disk)
+      bool cancel = false;
+      store::ProgressUpdate u{1.0, "computed; the result could not be stored (" + error + "), trying again",
+                              std::nullopt, std::nullopt};
+      ctx_.store->record_progress(job.id, ctx_.owner, u, ctx_.lease_seconds, cancel);
+      ctx_.events->notify();
+    } catch (const std::exception&) {
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait);
+    while (std::chrono::steady_clock::now() < until) {
+      if (running.stop) throw Cancelled();  // shutting down: run again; canceled: canceled
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    wait = std::min(2.0 * wait, 30.0);
+  }
+}
+
 void LocalPoolExecutor::forget(JobId id) {
   std::lock_guard lock(mutex_);
   running_.erase(id);
@@ -226,7 +259,14 @@ void LocalPoolExecutor::housekeeping_loop() {
       if (stopping_) return;
     }
     try {
-      for (JobId id : ctx_.store->renew_leases(ctx_.owner, ctx_.lease_seconds)) cancel_running(id);
+      // Only the jobs still running here: one whose end the store did not take keeps its lease
+      // until it runs out, and recover() then hands it to the queue again.
+      std::vector<JobId> mine;
+      {
+        std::lock_guard lock(mutex_);
+        for (const auto& [id, r] : running_) mine.push_back(id);
+      }
+      for (JobId id : ctx_.store->renew_leases(ctx_.owner, ctx_.lease_seconds, mine)) cancel_running(id);
       if (ctx_.store->recover(owner_is_alive) > 0) {
         wake_.notify_all();
         ctx_.events->notify();

@@ -34,6 +34,10 @@ class LocalPoolExecutor final : public Executor {
   void worker_loop();
   void housekeeping_loop();
   void run_one(const store::JobRecord& job);
+  /// Writes the job's result file, trying again while the write fails (ExecutorContext::
+  /// storage_retry_seconds); throws Cancelled when the job is stopped meanwhile, StorageFailed
+  /// when the time is up.
+  StoredFile store_result(const store::JobRecord& job, const std::string& text, const Running& running);
   void forget(store::JobId id);
 
   ExecutorContext ctx_;

@@ -19,6 +19,12 @@ class ResultLost : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A computed result that could not be written (a full disk) for as long as the executor tried.
+class StorageFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The path of a hash's result, relative to the data folder.
 std::string result_relative_path(const std::string& input_hash);
 

@@ -214,8 +214,27 @@ void SlurmExecutor::follow(JobId id) {
       ctx_.events->notify();
       return;
     }
-    // 3. Every point is done: gather, store the points in the cache, then the job's result.
+    // 3. Every point is done: gather, store the points in the cache, then the job's result. A write
+    //    that fails (a full disk) leaves the job followed: the tasks' results stay on the shared
+    //    disk and the next poll tries again, for ExecutorContext::storage_retry_seconds.
     const simulation::ValidatedCase c = server::case_from_json(json::parse(job->case_json));
+    const auto write_result = [&](const std::string& hash, const std::string& text) {
+      try {
+        const StoredFile f = ctx_.write_result(ctx_.data_dir, hash, text);
+        storage_failing_since_.erase(id);
+        return f;
+      } catch (const std::exception& e) {
+        const auto now = std::chrono::steady_clock::now();
+        const auto since = storage_failing_since_.try_emplace(id, now).first->second;
+        const double waited = std::chrono::duration<double>(now - since).count();
+        if (waited >= ctx_.storage_retry_seconds) {
+          storage_failing_since_.erase(id);
+          throw StorageFailed("the result could not be stored: " + std::string(e.what()) + " (tried for " +
+                              std::to_string(static_cast<long>(std::lround(waited))) + " s)");
+        }
+        throw StorageWait(e.what());
+      }
+    };
     std::vector<simulation::RunResult> results;
     for (const store::ClusterPoint& p : points) {
       const fs::path file =
@@ -225,15 +244,26 @@ void SlurmExecutor::follow(JobId id) {
       if (!p.cached) {
         const std::string& hash = p.hash;
         if (!find_intact_result(*ctx_.store, ctx_.data_dir, hash)) {
-          const StoredFile f = write_result(ctx_.data_dir, hash, text);
+          const StoredFile f = write_result(hash, text);
           ctx_.store->record_result(hash, f.relative_path, f.sha256, engine_version);
         }
       }
     }
     const simulation::RunResult gathered = runs::gather_points(c, results);
-    const StoredFile f =
-        write_result(ctx_.data_dir, job->input_hash, server::result_to_json(gathered, c).dump());
+    const StoredFile f = write_result(job->input_hash, server::result_to_json(gathered, c).dump());
     ctx_.store->complete_succeeded(id, ctx_.owner, f.relative_path, false, engine_version, f.sha256);
+    arrays_.finish(id);
+    ctx_.events->notify();
+  } catch (const StorageWait& e) {
+    std::cerr << "flutterlab: job " << id << ": the result could not be stored: " << e.what() << "\n";
+    bool cancel = false;
+    store::ProgressUpdate u{
+        1.0, "computed; the result could not be stored (" + std::string(e.what()) + "), trying again",
+        std::nullopt, std::nullopt};
+    ctx_.store->record_progress(id, ctx_.owner, u, ctx_.lease_seconds, cancel);
+    ctx_.events->notify();
+  } catch (const StorageFailed& e) {
+    ctx_.store->complete_failed(id, ctx_.owner, JobError{"storage", e.what(), ""});
     arrays_.finish(id);
     ctx_.events->notify();
   } catch (const std::exception& e) {

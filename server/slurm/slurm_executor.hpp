@@ -7,8 +7,11 @@
 // into the job's result. SQLite stays the record: the array is stored with the job
 // (store::ClusterArrays), so a restarted server adopts it and follows it on. Points whose result is
 // already in the cache are not submitted again.
+#include <chrono>
 #include <condition_variable>
+#include <map>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "server/jobs/executor.hpp"
@@ -35,6 +38,12 @@ class SlurmExecutor final : public Executor {
   void follow(store::JobId id);
 
   ExecutorContext ctx_;
+  // Jobs whose result could not be written, since when (followed again each poll until it is).
+  std::map<store::JobId, std::chrono::steady_clock::time_point> storage_failing_since_;
+  // A result write failed, to be tried again at the next poll.
+  struct StorageWait : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
   store::ClusterArrays arrays_;
   server::SlurmClient client_;
   double poll_seconds_;

@@ -231,6 +231,22 @@ std::vector<JobId> JobStore::renew_leases(const std::string& owner, double lease
   return cancel;
 }
 
+std::vector<JobId> JobStore::renew_leases(const std::string& owner, double lease_seconds,
+                                          const std::vector<JobId>& ids) {
+  std::lock_guard lock(db_.mutex());
+  WriteTransaction tx(db_);
+  std::vector<JobId> cancel;
+  for (JobId id : ids) {
+    Statement s = db_.prepare(
+        "UPDATE jobs SET lease_until = ?3 WHERE id = ?1 AND lease_owner = ?2 AND state = 'running' "
+        "RETURNING cancel_requested");
+    s.bind(1, id).bind(2, owner).bind(3, unix_now() + lease_seconds);
+    if (s.step() && s.column_int(0) != 0) cancel.push_back(id);
+  }
+  tx.commit();
+  return cancel;
+}
+
 bool JobStore::complete_succeeded(JobId id, const std::string& owner, const std::string& result_path,
                                   bool cached, const std::string& engine_version,
                                   const std::optional<std::string>& sha256) {

@@ -121,6 +121,11 @@ class JobStore {
                        bool& cancel_requested);
   /// Renews every lease of this owner; returns the ids of its running jobs whose cancel was asked.
   std::vector<JobId> renew_leases(const std::string& owner, double lease_seconds);
+  /// Renews the leases of this owner's running jobs among `ids` only (the jobs a process is still
+  /// running): a job it no longer runs, whose end it could not record, keeps its lease until it
+  /// runs out, and recover() then hands it to the queue again. Returns those whose cancel was asked.
+  std::vector<JobId> renew_leases(const std::string& owner, double lease_seconds,
+                                  const std::vector<JobId>& ids);
 
   /// The job succeeded: records the result file in the cache (first writer wins) and the job.
   bool complete_succeeded(JobId id, const std::string& owner, const std::string& result_path, bool cached,

@@ -30,8 +30,12 @@ json theodorsen_response(double tbar_end, double alpha_deg = 1.0) {
           {"timeline", {{"tbar_end", tbar_end}}}};
 }
 
+/// The server of these tests: a result the disk refuses is tried again for 2 s (1 s, then 2 s apart).
 std::vector<std::string> serve_args(const fs::path& data) {
-  return {"serve", "--port", "0", "--data", data.string(), "--no-web", "--workers", "1"};
+  return {"serve",     "--port",      "0",
+          "--data",    data.string(), "--no-web",
+          "--workers", "1",           "--storage-retry-seconds",
+          "2"};
 }
 
 long long submit(httplib::Client& c, const json& doc, int expect = 202) {
@@ -116,6 +120,7 @@ TEST(FaultInjection, AFullDiskFailsTheJobThatCannotBeStoredAndNothingElse) {
     if (j["state"] == "failed") {
       EXPECT_EQ(j["error"]["kind"], "storage") << j.dump();
       EXPECT_NE(j["error"]["message"].get<std::string>().find("could not be stored"), std::string::npos);
+      EXPECT_NE(j["error"]["message"].get<std::string>().find("tried for"), std::string::npos);
       ++storage_failures;
     }
     EXPECT_TRUE(temporaries(data).empty()) << temporaries(data).front();

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <regex>
 
 #include "engine/runs/run_case.hpp"
@@ -207,6 +209,41 @@ TEST(SlurmExecutor, RestartedServerFollowsItsArrayAndCachedPointsAreNotResubmitt
         for (const auto& p : std::filesystem::directory_iterator(e.path() / "points"))
           points_submitted += p.is_regular_file();
     EXPECT_EQ(points_submitted, 1);
+  }
+  std::filesystem::remove_all(shared);
+  std::filesystem::remove_all(data);
+}
+
+// A disk that refuses the gathered result at first: the job stays followed, says why it waits, and
+// is stored at a later poll (the tasks' results wait on the shared disk), not failed.
+TEST(SlurmExecutor, AResultTheDiskRefusesAtFirstIsStoredAtALaterPoll) {
+  ASSERT_NE(std::getenv("SLURM_CONF"), nullptr) << "run under tests/slurm/with-local-slurm.sh";
+  const auto shared = make_temp_dir("slurm-shared");
+  const auto data = make_temp_dir("slurm-data");
+  auto calls = std::make_shared<std::atomic<int>>(0);
+  app::ServerOptions o = slurm_options(data, shared, FLUTTERLAB_EXECUTABLE);
+  o.write_result = [calls](const std::filesystem::path& d, const std::string& h, const std::string& t) {
+    if (++*calls <= 2) throw std::runtime_error("No space left on device");
+    return jobs::write_result(d, h, t);
+  };
+  {
+    TestServer server(o);
+    auto c = server.client();
+    const long long id = submit(c, sweep_case({0.4}));
+    const json waiting = wait_for_job(
+        c, id,
+        [](const json& j) {
+          return is_terminal_state(j) ||
+                 j.at("progress").value("stage", "").find("could not be stored") != std::string::npos;
+        },
+        120);
+    EXPECT_EQ(waiting.value("state", ""), "running") << waiting.dump();
+    EXPECT_NE(waiting.at("progress").value("stage", "").find("No space left on device"), std::string::npos)
+        << waiting.dump();
+    const json done = wait_for_job(c, id, is_terminal_state, 120);
+    EXPECT_EQ(done.value("state", ""), "succeeded") << done.dump();
+    EXPECT_GE(calls->load(), 3);
+    EXPECT_EQ(c.Get(("/v1/jobs/" + std::to_string(id) + "/result").c_str())->status, 200);
   }
   std::filesystem::remove_all(shared);
   std::filesystem::remove_all(data);
