@@ -1,5 +1,7 @@
 #include "server/jobs/job_service.hpp"
 
+#include <algorithm>
+
 #include "common/number_text.hpp"
 #include "engine/case/case_fields.hpp"
 #include "engine/case/case_mesh.hpp"
@@ -44,7 +46,9 @@ void check_limits(const simulation::ValidatedCase& validated, const ServiceLimit
   if (w.history_rows > limits.max_result_rows) {
     // The smallest stride whose history fits (rows fall with the stride; a search from the ratio).
     const int stride_max = 100'000;  // output.history_stride's range
-    int fits = std::max(c.output.history_stride, static_cast<int>(w.history_steps / limits.max_result_rows));
+    int fits =
+        std::max(c.output.history_stride,
+                 static_cast<int>(std::min<double>(stride_max, w.history_steps / limits.max_result_rows)));
     while (fits < stride_max && runs::history_rows_of(c, w.history_steps, fits) > limits.max_result_rows)
       ++fits;
     const std::string fix = runs::history_rows_of(c, w.history_steps, fits) <= limits.max_result_rows

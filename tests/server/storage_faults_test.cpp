@@ -31,11 +31,15 @@ namespace {
 struct Pool {
   explicit Pool(ExecutorContext::WriteResult write, double retry_seconds = 600.0, double lease_seconds = 30.0)
       : dir(flutterlab::testing::make_temp_dir("storage")), store(dir / "db.sqlite3") {
-    ExecutorContext ctx{&store, &events, dir,
-                        [](const flutterlab::simulation::ValidatedCase& c, const flutterlab::RunControl& control) {
-                          return flutterlab::testing::fake_run(c.value(), control, 1);
-                        },
-                        flutterlab::jobs::process_owner_id(), lease_seconds};
+    ExecutorContext ctx{
+        &store,
+        &events,
+        dir,
+        [](const flutterlab::simulation::ValidatedCase& c, const flutterlab::RunControl& control) {
+          return flutterlab::testing::fake_run(c.value(), control, 1);
+        },
+        flutterlab::jobs::process_owner_id(),
+        lease_seconds};
     ctx.write_result = std::move(write);
     ctx.storage_retry_seconds = retry_seconds;
     executor = std::make_unique<LocalPoolExecutor>(ctx, 1);
@@ -90,7 +94,9 @@ TEST(StorageFaults, AResultTheDiskRefusesAtFirstIsStoredOnceItTakesIt) {
   Pool pool(full_disk(calls, 2));
   const JobId id = pool.submit();
   pool.executor->start();
-  const JobRecord waiting = pool.wait(id, [](const JobRecord& j) { return j.stage.find("could not be stored") != std::string::npos || ended(j); });
+  const JobRecord waiting = pool.wait(id, [](const JobRecord& j) {
+    return j.stage.find("could not be stored") != std::string::npos || ended(j);
+  });
   EXPECT_NE(waiting.stage.find("No space left on device"), std::string::npos) << waiting.stage;
   EXPECT_EQ(waiting.state, JobState::running);
   const JobRecord done = pool.wait(id, ended);
