@@ -5,6 +5,7 @@
 #include <complex>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "engine/analysis/first_harmonic.hpp"
 #include "engine/simulation/euler_setup.hpp"
@@ -26,7 +27,7 @@ using simulation::TimeScheme;
 //   x(t) = mean + amplitude sin(omega t),  omega = k V / b = 2 k M  (t in c / a_inf),
 // started from the steady flow at the mean position. History time tbar is in cycles of the motion
 // (t / T, T = 2 pi / omega); cm about the motion's pitch axis, ch about the hinge.
-ForcedResult run_forced(const Case& c, const RunControl& control) {
+ForcedResult run_forced(const Case& c, const RunControl& control, long max_history_rows) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   const MotionSpec& m = c.motion;
   const double omega = 2.0 * m.reduced_frequency * c.flow.mach;
@@ -56,8 +57,21 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
 
   ForcedResult r;
   TimeHistory h;
-  auto record = [&](double t) {
+  // The history: every k-th step beyond max_history_rows (and the last); the summary's loads: every
+  // step of the last two cycles and one, by their step number (the same numbers as a history of
+  // every step would give it).
+  const long record_stride = std::max(
+      1L, static_cast<long>(std::ceil(static_cast<double>(n_steps) / std::max(1L, max_history_rows))));
+  h.step_stride = static_cast<int>(record_stride);
+  const long tail_first = std::max(0L, n_steps - 2L * steps_per_cycle - 1L);
+  std::vector<double> cl_tail, cm_tail;
+  auto record = [&](double t, long step) {
     const flow::SectionLoads l = solver.loads();
+    if (step >= tail_first) {
+      cl_tail.push_back(l.cl);
+      cm_tail.push_back(l.cm_ea);
+    }
+    if (step % record_stride != 0 && step != n_steps) return;
     const mesh::SectionPose& p = solver.pose();
     h.tbar.push_back(t / period);
     h.xi.push_back(p.xi);
@@ -70,7 +84,7 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
     h.sensor.push_back(nan);
     h.power_coefficient.push_back(nan);
   };
-  record(0.0);
+  record(0.0, 0);
 
   // 3. March in time.
   InnerConvergenceTally inner(euler_inner_iterations(c));
@@ -84,7 +98,7 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
     } else {
       solver.step_explicit(dt, [&](const flow::StageInfo& s) { return pose_at(s.t_stage); });
     }
-    record(t_new);
+    record(t_new, step);
     if (step % std::max(1, steps_per_cycle / 20) == 0) {
       Progress p;
       p.stage = dual ? "forced (dual time)" : "forced (explicit)";
@@ -97,28 +111,32 @@ ForcedResult run_forced(const Case& c, const RunControl& control) {
 
   // 4. Summary: loop extremes and first harmonics of the last cycle; periodicity against the cycle
   //    before.
-  const std::size_t n = h.cl.size(), per = static_cast<std::size_t>(steps_per_cycle);
-  const std::size_t first_last = n > per ? n - per - 1 : 0;
+  //    Indices are step numbers (n samples, steps 0..n-1); the tail holds steps tail_first...
+  const std::size_t n = static_cast<std::size_t>(n_steps) + 1,
+                    per = static_cast<std::size_t>(steps_per_cycle);
+  const std::size_t first_last = n > per ? n - per - 1 : 0, t0 = static_cast<std::size_t>(tail_first);
+  auto cl_at = [&](std::size_t k) { return cl_tail[k - t0]; };
   auto extremes = [&](const std::vector<double>& v, double& lo, double& hi) {
-    lo = *std::min_element(v.begin() + static_cast<long>(first_last), v.end());
-    hi = *std::max_element(v.begin() + static_cast<long>(first_last), v.end());
+    lo = *std::min_element(v.begin() + static_cast<long>(first_last - t0), v.end());
+    hi = *std::max_element(v.begin() + static_cast<long>(first_last - t0), v.end());
   };
   double cl_lo, cl_hi, cm_lo, cm_hi;
-  extremes(h.cl, cl_lo, cl_hi);
-  extremes(h.cm, cm_lo, cm_hi);
+  extremes(cl_tail, cl_lo, cl_hi);
+  extremes(cm_tail, cm_lo, cm_hi);
   double periodicity = nan;
   if (n > 2 * per) {
     double worst = 0.0;
-    for (std::size_t k = first_last; k < n; ++k) worst = std::max(worst, std::abs(h.cl[k] - h.cl[k - per]));
+    for (std::size_t k = first_last; k < n; ++k) worst = std::max(worst, std::abs(cl_at(k) - cl_at(k - per)));
     periodicity = worst / std::max(1e-12, 0.5 * (cl_hi - cl_lo));
   }
   // The first harmonics of the last cycle against sin(2 pi tbar), the motion's: from every step, so
   // they do not depend on where the steps fall on the peaks as the extremes do.
   if (n > per) {
-    std::vector<double> tbar_all(n);
-    for (std::size_t k = 0; k < n; ++k) tbar_all[k] = static_cast<double>(k) / steps_per_cycle;
-    const std::complex<double> hl = analysis::first_harmonic(tbar_all, h.cl);
-    const std::complex<double> hm = analysis::first_harmonic(tbar_all, h.cm);
+    std::vector<double> tbar_tail(cl_tail.size());
+    for (std::size_t k = 0; k < tbar_tail.size(); ++k)
+      tbar_tail[k] = static_cast<double>(k + t0) / steps_per_cycle;
+    const std::complex<double> hl = analysis::first_harmonic(tbar_tail, cl_tail);
+    const std::complex<double> hm = analysis::first_harmonic(tbar_tail, cm_tail);
     r.cl_harmonic_amplitude = std::abs(hl);
     r.cl_harmonic_phase_deg = std::arg(hl) * rad_to_deg;
     r.cm_harmonic_amplitude = std::abs(hm);

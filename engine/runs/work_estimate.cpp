@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <vector>
 
@@ -267,11 +266,9 @@ double history_rows_of(double steps, int stride, double record_limit) {
   return std::floor((recorded - 1.0) / every) + 1.0 + (std::fmod(recorded - 1.0, every) != 0.0 ? 1.0 : 0.0);
 }
 
-double history_rows_of(const Case& c, double steps, int stride) {
-  const double limit = c.kind == CaseKind::forced
-                           ? std::numeric_limits<double>::infinity()
-                           : static_cast<double>(simulation::CoupledRunOptions{}.max_history_rows);
-  return history_rows_of(steps, stride, limit);
+double history_rows_of(double steps, int stride) {
+  return history_rows_of(steps, stride,
+                         static_cast<double>(simulation::CoupledRunOptions{}.max_history_rows));
 }
 
 WorkEstimate estimate_work(const Case& c) {
@@ -319,8 +316,7 @@ WorkEstimate estimate_work(const Case& c) {
     }
   }
   for (const WorkTerm& t : e.terms) e.node_updates += t.node_updates();
-  if (!e.history_fields.empty())
-    e.history_rows = history_rows_of(c, e.history_steps, c.output.history_stride);
+  if (!e.history_fields.empty()) e.history_rows = history_rows_of(e.history_steps, c.output.history_stride);
   const bool uses_mesh =
       std::any_of(e.terms.begin(), e.terms.end(), [](const WorkTerm& t) { return t.nodes > 0.0; });
   e.mesh_nodes = uses_mesh ? static_cast<double>(simulation::effective_mesh_node_count(c.mesh)) : 0.0;

@@ -51,8 +51,8 @@
 //
 // The result's size: kinds forced, response and closed_loop return the history of their run, one
 // row per kept step (about 200 bytes of JSON each). history_rows is the rows of that history, from
-// the run's steps as CoupledRun records them (every k-th beyond CoupledRunOptions::max_history_rows;
-// kind forced records every step) and runs::thin_history keeps them (output.history_stride); a response that
+// the run's steps as the run records them (every k-th beyond CoupledRunOptions::max_history_rows)
+// and runs::thin_history keeps them (output.history_stride); a response that
 // may run again at a finer step (numerics.min_steps_per_cycle) counts that run's most_refinement times the
 // steps.
 #include <string>
@@ -93,10 +93,11 @@ struct WorkEstimate {
 WorkEstimate estimate_work(const simulation::Case& c);
 
 /// Rows of a result's history of a run of `steps` time steps at output.history_stride `stride`:
-/// the rows the run records (its first, every k-th step, the last; k = ceil(steps / record_limit),
-/// CoupledRun's bound, or 1 for kind forced, which records every step) that runs::thin_history keeps.
+/// the rows the run records (its first, every k-th step, the last; k = ceil(steps / record_limit))
+/// that runs::thin_history keeps.
 double history_rows_of(double steps, int stride, double record_limit);
-/// history_rows_of for the case's kind: kind forced records every step, the others as CoupledRun.
-double history_rows_of(const simulation::Case& c, double steps, int stride);
+/// history_rows_of at the runs' own bound (CoupledRunOptions::max_history_rows; kind forced keeps
+/// the same, runs::run_forced).
+double history_rows_of(double steps, int stride);
 
 }  // namespace flutterlab::runs

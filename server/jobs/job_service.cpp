@@ -49,9 +49,8 @@ void check_limits(const simulation::ValidatedCase& validated, const ServiceLimit
     int fits =
         std::max(c.output.history_stride,
                  static_cast<int>(std::min<double>(stride_max, w.history_steps / limits.max_result_rows)));
-    while (fits < stride_max && runs::history_rows_of(c, w.history_steps, fits) > limits.max_result_rows)
-      ++fits;
-    const std::string fix = runs::history_rows_of(c, w.history_steps, fits) <= limits.max_result_rows
+    while (fits < stride_max && runs::history_rows_of(w.history_steps, fits) > limits.max_result_rows) ++fits;
+    const std::string fix = runs::history_rows_of(w.history_steps, fits) <= limits.max_result_rows
                                 ? "; output.history_stride " + std::to_string(fits) + " or more fits"
                                 : "; no output.history_stride fits, shorten the run";
     const std::string what = "the result's history would hold " + general_text(w.history_rows) + " rows (" +

@@ -233,14 +233,14 @@ TEST(WorkEstimate, HistoryRowsFollowTheRecordingAndTheStrideRules) {
   // The server's own bound: CoupledRun keeps every k-th step beyond a million.
   for (long steps : {999'999L, 1'000'000L, 1'000'001L, 2'500'003L})
     for (int stride : {1, 2, 3, 7})
-      EXPECT_EQ(history_rows_of(preset("fig4"), static_cast<double>(steps), stride),
+      EXPECT_EQ(history_rows_of(static_cast<double>(steps), stride),
                 rows_by_the_rules(steps, stride, 1'000'000))
           << steps << " " << stride;
 }
 
 // The estimate's rows are the rows the result's history has, for runs that go to tbar_end: Theodorsen
 // responses and closed loops (CoupledRun) over generated timelines and strides, and an Euler forced
-// run (which records every step itself).
+// run.
 TEST(WorkEstimate, HistoryRowsAreThoseOfTheResult) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> tbar_of(0.3, 7.0);
