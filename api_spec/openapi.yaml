@@ -1642,8 +1642,9 @@ components:
               description: a job's budget of time steps over all its runs
             max_result_rows:
               type: number
-              description: rows of a result's history (kinds forced, response, closed_loop; about 200 bytes of JSON each);
-                past it a case is refused with 422 naming output.history_stride and the stride that fits
+              description: rows of a result's history (kinds forced, response, closed_loop; about 200 bytes of JSON each)
+                and of a closed loop's table samples; past it a case is refused with 422 naming output.history_stride and
+                the stride that fits, or controller.sample_period_tau
             max_reading_connections:
               type: integer
               description: connections that may wait for or read a request at once; past it the oldest is closed

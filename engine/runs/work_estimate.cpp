@@ -118,7 +118,15 @@ mesh::SectionPose start_pose(const Case& c) {
 /// One coupled run (a response, a flutter trial or a closed loop) of case `run`, its steady start
 /// not counted. Returns the steps of the run whose history a result would return (a response's
 /// run at a finer step, numerics.min_steps_per_cycle, at most most_refinement times them).
-double add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bound, WorkEstimate& e) {
+double add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bound, WorkEstimate& e,
+                       double* samples = nullptr) {
+  // A closed loop's controller samples: at steps 0, s, 2s, ... before the last (s the steps a sample
+  // period holds, CoupledRun::set_sample_hook).
+  auto count_samples = [&](double n, double dtau) {
+    if (samples == nullptr || !(n > 0.0)) return;
+    const double s = std::max(1.0, std::ceil(run.controller.sample_period_tau / dtau - 1e-9));
+    *samples = std::floor((n - 1.0) / s) + 1.0;
+  };
   std::vector<std::string> step_fields = {"timeline.tbar_end"};
   if (closed_loop)
     step_fields.insert(step_fields.end(), {"controller.sample_period_tau", "sensor.filter_steps_per_sample"});
@@ -128,6 +136,7 @@ double add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bou
     const double preferred = 2.0 * pi / simulation::linear_model_steps_per_tbar;
     const double dtau = closed_loop ? closed_loop_time_step(run, preferred) : preferred;
     const double n = coupled_steps(tbar_end, dtau, closed_loop);
+    count_samples(n, dtau);
     e.time_steps += n;
     add(e, std::string(simulation::to_string(run.flow.aero_model)) + " time steps", 0.0, n, 0.0, step_fields);
     return n;
@@ -138,6 +147,7 @@ double add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bou
     const double preferred = simulation::euler_preferred_dtau(true, steps_per_tbar, 0.0);
     const double dtau = closed_loop ? closed_loop_time_step(run, preferred) : preferred;
     const double n = coupled_steps(tbar_end, dtau, closed_loop);
+    count_samples(n, dtau);
     double kept_steps = n;
     e.time_steps += n;
     std::vector<std::string> fields = step_fields;
@@ -170,6 +180,7 @@ double add_coupled_run(const Case& run, bool closed_loop, ExplicitStepBound& bou
   const double preferred = simulation::euler_preferred_dtau(false, steps_per_tbar, stable);
   const double dtau = closed_loop ? closed_loop_time_step(run, preferred) : preferred;
   const double n = coupled_steps(tbar_end, dtau, closed_loop);
+  count_samples(n, dtau);
   e.time_steps += n;
   std::vector<std::string> fields = step_fields;
   fields.insert(fields.end(), {"numerics.cfl_explicit", "flow.mach", "speed.ubar"});
@@ -293,7 +304,7 @@ WorkEstimate estimate_work(const Case& c) {
     case CaseKind::closed_loop:
       if (c.flow.aero_model == AeroModel::euler) add_steady_start(c, e);
       if (c.flow.aero_model == AeroModel::euler_rom) add_rom_identification(c, e);
-      e.history_steps = add_coupled_run(c, true, bound, e);
+      e.history_steps = add_coupled_run(c, true, bound, e, &e.sample_rows);
       e.history_fields = {"output.history_stride", "timeline.tbar_end", "controller.sample_period_tau",
                           "sensor.filter_steps_per_sample"};
       break;

@@ -83,6 +83,7 @@ struct WorkEstimate {
   double history_steps = 0.0;   // time steps of the run whose history the result returns
   /// The case fields the history's rows grow with, output.history_stride first.
   std::vector<std::string> history_fields;
+  double sample_rows = 0.0;  // kind closed_loop: rows of the table "samples", one per controller sample
   /// The case fields the estimate grows with, those of the largest term first (a server's 422 names them).
   std::vector<std::string> fields;
   std::vector<WorkTerm> terms;

@@ -61,8 +61,15 @@ void check_limits(const simulation::ValidatedCase& validated, const ServiceLimit
     for (std::size_t i = 1; i < w.history_fields.size(); ++i)
       errors.push_back(
           {w.history_fields[i], "the result's history grows with it (see " + w.history_fields.front() + ")"});
-    throw InvalidInput(std::move(errors));
   }
+  if (w.sample_rows > limits.max_result_rows)
+    errors.push_back(
+        {"controller.sample_period_tau",
+         "the result's table samples would hold " + general_text(w.sample_rows) +
+             " rows (one per controller sample to timeline.tbar_end), past this server's limit of " +
+             general_text(limits.max_result_rows) +
+             " rows; a longer controller.sample_period_tau or a shorter timeline.tbar_end fits"});
+  if (!errors.empty()) throw InvalidInput(std::move(errors));
 }
 
 JobService::JobService(store::JobStore& store, Executor& executor, JobEvents& events,

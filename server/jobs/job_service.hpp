@@ -23,7 +23,8 @@ struct ServiceLimits {
   double max_time_steps = 1e9;
   // Rows of a result's history (kinds forced, response, closed_loop: runs::estimate_work's
   // history_rows). A row is about 200 bytes of JSON: 250,000 rows, some 50 MB, is what a browser
-  // still draws; past it the case is refused, saying the output.history_stride that fits.
+  // still draws; past it the case is refused, saying the output.history_stride that fits. The same
+  // limit holds a closed loop's table samples (a row per controller sample, which no stride thins).
   double max_result_rows = 250'000;
   double max_tbar_end = 400.0;      // simulated time of a queued job
   double max_sync_tbar_end = 60.0;  // simulated time of a synchronous run

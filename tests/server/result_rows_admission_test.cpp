@@ -1,7 +1,8 @@
 // A case whose result would hold more history rows than the server allows
 // (ServiceLimits::max_result_rows) is refused at admission: POST /v1/jobs and POST /v1/run answer 422
 // naming output.history_stride, with the stride that fits; that stride is accepted and its result
-// fits, and the one below it is refused. The class is generated: Theodorsen free responses and
+// fits, and the one below it is refused. A closed loop's table of controller samples is held to the
+// same limit. The class is generated: Theodorsen free responses and
 // closed loops (fig4) over timelines and strides, each run first by the engine itself (the test's
 // own oracle of how many rows its history has), on a server whose limit is lowered to 1,500 rows so
 // that short runs cross it.
@@ -124,6 +125,53 @@ TEST(ResultRowsAdmission, AResultPastTheRowLimitIsRefusedSayingTheStrideThatFits
   EXPECT_GE(refused, 3);
   EXPECT_GE(accepted, 3);
   EXPECT_EQ(body_json(c.Get("/v1/jobs"))["jobs"].size(), 0u);  // nothing refused was queued
+}
+
+// A closed loop's table samples has a row per controller sample, which no stride thins: a case with
+// more samples than the limit is refused naming controller.sample_period_tau, one with fewer is
+// accepted; generated sample periods about the limit (the history thinned to fit by its stride).
+TEST(ResultRowsAdmission, ATableOfSamplesPastTheRowLimitIsRefusedNamingTheSamplePeriod) {
+  flutterlab::app::ServerOptions o;
+  o.limits.max_result_rows = row_limit;
+  o.limits.sync_wall_seconds = 60.0;
+  TestServer server(o, 0, flutterlab::app::engine_runner());
+  auto c = server.client();
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> tbar_of(4.0, 7.0), factor_of(0.6, 1.6);
+  int refused = 0, accepted = 0;
+  for (int i = 0; i < 8; ++i) {
+    const double tbar = tbar_of(rng);
+    // About row_limit samples: Te = 2 pi tbar / row_limit, scaled either way.
+    const double te = factor_of(rng) * 2.0 * 3.141592653589793 * tbar / row_limit;
+    const json doc = {{"preset", "fig4"},
+                      {"overrides",
+                       {{"flow.aero_model", "theodorsen"},
+                        {"timeline.tbar_end", tbar},
+                        {"controller.sample_period_tau", te},
+                        {"output.history_stride", 1000}}}};
+    const flutterlab::simulation::RunResult r =
+        flutterlab::runs::run_case(flutterlab::server::case_from_json(doc));
+    ASSERT_EQ(r.number("stopped_by_amplitude"), 0.0) << doc.dump();
+    const double samples = static_cast<double>(r.table("samples")->rows.size());
+    ASSERT_LE(static_cast<double>(r.history->size()), row_limit) << doc.dump();
+    const httplib::Result answer = post_json(c, "/v1/run", doc);
+    ASSERT_TRUE(answer);
+    if (samples > row_limit) {
+      ++refused;
+      ASSERT_EQ(answer->status, 422) << doc.dump() << " (" << samples
+                                     << " samples): " << answer->body.substr(0, 300);
+      const json p = json::parse(answer->body);
+      EXPECT_EQ(p["field"], "controller.sample_period_tau") << p.dump().substr(0, 400);
+      EXPECT_NE(p["detail"].get<std::string>().find("samples"), std::string::npos) << p["detail"];
+    } else {
+      ++accepted;
+      EXPECT_EQ(answer->status, 200) << doc.dump() << " (" << samples
+                                     << " samples): " << answer->body.substr(0, 300);
+      EXPECT_EQ(json::parse(answer->body)["tables"]["samples"]["rows"].size(), samples);
+    }
+  }
+  EXPECT_GE(refused, 2);
+  EXPECT_GE(accepted, 2);
 }
 
 // The limit is the server's: GET /v1/health says it.

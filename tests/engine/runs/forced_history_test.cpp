@@ -2,13 +2,12 @@
 // (the first and the last always), as a coupled run does, and its summary, computed from every step
 // of the last two cycles, is the same to the bit as the unbounded run's. The limits are generated
 // (every k from 1 to beyond the cycle), on a short coarse-mesh CT5.
-#include "engine/runs/forced.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "engine/case/presets.hpp"
+#include "engine/runs/forced.hpp"
 
 namespace flutterlab::runs {
 namespace {

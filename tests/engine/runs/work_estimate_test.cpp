@@ -245,16 +245,21 @@ TEST(WorkEstimate, HistoryRowsAreThoseOfTheResult) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> tbar_of(0.3, 7.0);
   const int strides[] = {1, 2, 3, 7, 10, 64, 1000};
+  std::uniform_real_distribution<double> period_of(0.05, 3.0);
   for (int trial = 0; trial < 14; ++trial) {
     Case c = preset(trial % 2 == 0 ? "open_loop_64a006" : "fig4");
     c.flow.aero_model = AeroModel::theodorsen;
     c.timeline.tbar_end = tbar_of(rng);
+    if (trial % 2 == 1) c.controller.sample_period_tau = period_of(rng);
     c.output.history_stride = strides[trial % 7];
     const simulation::RunResult r = run_case(simulation::ValidatedCase::validate(c));
     ASSERT_EQ(r.number("stopped_by_amplitude"), 0.0) << trial;
     const WorkEstimate e = estimate_work(c);
     EXPECT_EQ(e.history_rows, static_cast<double>(r.history->size()))
         << c.timeline.tbar_end << " tbar at stride " << c.output.history_stride;
+    const simulation::ResultTable* samples = r.table("samples");
+    EXPECT_EQ(e.sample_rows, samples ? static_cast<double>(samples->rows.size()) : 0.0)
+        << c.timeline.tbar_end;
     EXPECT_EQ(e.history_fields.front(), "output.history_stride");
   }
   Case forced = preset("agard_ct5");
