@@ -84,13 +84,18 @@ void expect_refused_naming_the_stride(const httplib::Result& r, const std::strin
   EXPECT_NE(p["detail"].get<std::string>().find("rows"), std::string::npos) << p["detail"];
 }
 
-}  // namespace
-
-TEST(ResultRowsAdmission, AResultPastTheRowLimitIsRefusedSayingTheStrideThatFits) {
+/// A server whose result row limit is row_limit, synchronous runs up to 60 s.
+flutterlab::app::ServerOptions row_limited() {
   flutterlab::app::ServerOptions o;
   o.limits.max_result_rows = row_limit;
   o.limits.sync_wall_seconds = 60.0;
-  TestServer server(o, 0, flutterlab::app::engine_runner());
+  return o;
+}
+
+}  // namespace
+
+TEST(ResultRowsAdmission, AResultPastTheRowLimitIsRefusedSayingTheStrideThatFits) {
+  TestServer server(row_limited(), 0, flutterlab::app::engine_runner());
   auto c = server.client();
   int refused = 0, accepted = 0;
   for (const Generated& g : generated_cases()) {
@@ -131,10 +136,7 @@ TEST(ResultRowsAdmission, AResultPastTheRowLimitIsRefusedSayingTheStrideThatFits
 // more samples than the limit is refused naming controller.sample_period_tau, one with fewer is
 // accepted; generated sample periods about the limit (the history thinned to fit by its stride).
 TEST(ResultRowsAdmission, ATableOfSamplesPastTheRowLimitIsRefusedNamingTheSamplePeriod) {
-  flutterlab::app::ServerOptions o;
-  o.limits.max_result_rows = row_limit;
-  o.limits.sync_wall_seconds = 60.0;
-  TestServer server(o, 0, flutterlab::app::engine_runner());
+  TestServer server(row_limited(), 0, flutterlab::app::engine_runner());
   auto c = server.client();
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> tbar_of(4.0, 7.0), factor_of(0.6, 1.6);
@@ -176,9 +178,7 @@ TEST(ResultRowsAdmission, ATableOfSamplesPastTheRowLimitIsRefusedNamingTheSample
 
 // The limit is the server's: GET /v1/health says it.
 TEST(ResultRowsAdmission, TheHealthDocumentSaysTheLimit) {
-  flutterlab::app::ServerOptions o;
-  o.limits.max_result_rows = row_limit;
-  TestServer server(o);
+  TestServer server(row_limited());
   auto c = server.client();
   EXPECT_EQ(body_json(c.Get("/v1/health"))["limits"]["max_result_rows"], row_limit);
 }
