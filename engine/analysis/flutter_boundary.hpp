@@ -2,6 +2,7 @@
 // Flutter boundaries: the Theodorsen flutter point with its tables, and the independent points of a
 // flutter sweep (each a Case of kind flutter that can run as its own job, e.g. a Slurm array task).
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "engine/case/case.hpp"
@@ -46,6 +47,7 @@ struct ResponseEstimate {
   double confidence = 0.0;
   double steps_per_tbar = 0.0;  // the time steps per tbar the response ran at (0: not a stepped run)
   bool limit_cycle = false;     // it grew into a limit cycle: the growth rate is its onset's
+  double limit_cycle_alpha_amplitude_deg = std::numeric_limits<double>::quiet_NaN();  // NaN: none
 };
 
 struct BracketOptions {
@@ -60,6 +62,7 @@ struct BracketTrial {
   double steps_per_tbar = 0.0;  // ResponseEstimate::steps_per_tbar
   int round = 0;                // the round of the search it ran in (1, 2, ...)
   bool limit_cycle = false;     // ResponseEstimate::limit_cycle
+  double limit_cycle_alpha_amplitude_deg = std::numeric_limits<double>::quiet_NaN();  // and its amplitude
 };
 
 struct BracketResult {

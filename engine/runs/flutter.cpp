@@ -139,10 +139,11 @@ FlutterResult run_flutter_by_responses(const simulation::Case& case_in, const Ru
   r.point = flutter_point(c, b.found, b.ubar, b.frequency_ratio);
   simulation::ResultTable t;
   t.name = "trials";
-  t.columns = {"ubar", "growth_rate_per_tbar", "frequency_ratio", "steps_per_tbar", "round"};
+  t.columns = {"ubar",  "growth_rate_per_tbar",           "frequency_ratio", "steps_per_tbar",
+               "round", "limit_cycle_alpha_amplitude_deg"};
   for (const analysis::BracketTrial& x : b.trials)
-    t.rows.push_back(
-        {x.ubar, x.growth_rate_per_tbar, x.frequency_ratio, x.steps_per_tbar, static_cast<double>(x.round)});
+    t.rows.push_back({x.ubar, x.growth_rate_per_tbar, x.frequency_ratio, x.steps_per_tbar,
+                      static_cast<double>(x.round), x.limit_cycle_alpha_amplitude_deg});
   using simulation::axis;
   t.views = {simulation::plot_view("Growth rate of the trial responses against Ubar",
                                    axis("ubar", "Ubar = U / (b ω_α)"),
@@ -153,6 +154,15 @@ FlutterResult run_flutter_by_responses(const simulation::Case& case_in, const Ru
   t.views[0].marks = {simulation::point_mark("flutter", "flutter_ubar", 0.0),
                       simulation::x_line_mark("static divergence (flap held)", "divergence_ubar_flap_held")};
   t.views[1].marks = {simulation::point_mark("flutter", "flutter_ubar", "flutter_frequency_ratio")};
+  // The trials that grew into a limit cycle, its amplitude against Ubar (the transonic branch above
+  // the flutter point); only where some did.
+  if (std::any_of(b.trials.begin(), b.trials.end(),
+                  [](const analysis::BracketTrial& x) { return x.limit_cycle; })) {
+    t.views.push_back(simulation::plot_view(
+        "Limit-cycle amplitude of the trials against Ubar", axis("ubar", "Ubar = U / (b ω_α)"),
+        {axis("limit_cycle_alpha_amplitude_deg", "pitch amplitude", "deg")}, "points"));
+    t.views.back().marks = {simulation::x_line_mark("flutter", "flutter_ubar")};
+  }
   r.tables.push_back(t);
   std::string cycling;
   for (const analysis::BracketTrial& x : b.trials)
@@ -199,6 +209,7 @@ analysis::ResponseEstimate response_estimate(const simulation::Case& c, double u
   if (d.limit_cycle.value_or(false) && d.limit_cycle_onset_growth_rate_per_tbar) {
     e.growth_rate_per_tbar = *d.limit_cycle_onset_growth_rate_per_tbar;
     e.limit_cycle = true;
+    e.limit_cycle_alpha_amplitude_deg = d.limit_cycle_alpha_amplitude_deg.value_or(nan);
   }
   return e;
 }

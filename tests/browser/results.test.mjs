@@ -127,6 +127,33 @@ test('a response that grows into a limit cycle draws its pitch amplitude per cyc
   }
 });
 
+// A flutter search whose trial grew into a limit cycle: the trials' limit-cycle amplitude against
+// Ubar, a column null but for that trial, drawn with the flutter point marked.
+test('a flutter search draws the limit-cycle amplitude of its trials against Ubar', async () => {
+  const id = await post({ preset: 'open_loop_0012', overrides: { kind: 'flutter', flow: { aero_model: 'euler' }, mesh: { preset: 'coarse' },
+    speed: { ubar: 4 }, timeline: { stop_alpha_deg: 20 }, numerics: { steps_per_tbar: 20, min_steps_per_cycle: 0 } } });
+  const r = await result(id);
+  const t = r.tables.trials;
+  const k = t.views.findIndex((v) => v.title.startsWith('Limit-cycle amplitude'));
+  assert.ok(k >= 0, 'the view is declared');
+  const amplitudes = t.rows.map((row) => row[t.columns.indexOf('limit_cycle_alpha_amplitude_deg')]).filter((a) => a !== null);
+  assert.ok(amplitudes.length >= 1 && amplitudes.every((a) => a > 5 && a < 15), `amplitudes ${amplitudes}`);
+  const errors = [];
+  const onError = (e) => errors.push(String(e));
+  b.page.on('pageerror', onError);
+  try {
+    await open(`job=${id}`);
+    const cell = b.page.locator(`[data-table-plot="trials"][data-view="${k}"]`);
+    await cell.scrollIntoViewIfNeeded();
+    await cell.locator('.plot canvas').first().waitFor();
+    const marks = JSON.parse(await cell.locator('.plot').getAttribute('data-marks'));
+    assert.ok(marks.some((m) => m.label === 'flutter'), 'the flutter point marked');
+    assert.deepEqual(errors, []);
+  } finally {
+    b.page.off('pageerror', onError);
+  }
+});
+
 test('a coarse Euler response: Cp(x/c) with the hinge line and a time slider, a Mach contour picture with a colour bar', async () => {
   const id = await post({ preset: 'fig6', overrides: { kind: 'response', mesh: { preset: 'coarse' }, numerics: { max_iterations: 200 },
     timeline: { tbar_end: 0.3 }, output: { surface_every_tbar: 0.05, field_snapshots_tbar: [0.1, 0.25] } } });

@@ -81,13 +81,23 @@ TEST(LimitCycleRun, AFlutterTrialThatGrowsIntoALimitCycleTakesItsOnsetsGrowth) {
   const sim::RunResult r = flutterlab::runs::run_case(sim::ValidatedCase::validate(c));
   const sim::ResultTable* trials = r.table("trials");
   ASSERT_NE(trials, nullptr);
+  ASSERT_EQ(trials->columns.back(), "limit_cycle_alpha_amplitude_deg");
   bool found = false;
   for (const auto& row : trials->rows)
     if (row[0] == 4.0) {
       found = true;
       EXPECT_GT(row[1], 0.1) << "the onset's growth, not the settled cycle's";
+      // The trial's limit cycle: the response's at Ubar 4 (10.26 deg, TheTransonic0012GrowsIntoALimitCycle).
+      EXPECT_GT(row.back(), 9.0);
+      EXPECT_LT(row.back(), 11.5);
+    } else if (row[1] < 0.0) {
+      EXPECT_TRUE(std::isnan(row.back())) << "a decaying trial has no limit cycle, Ubar " << row[0];
     }
   EXPECT_TRUE(found);
+  bool plotted = false;
+  for (const sim::TableView& v : trials->views)
+    plotted = plotted || v.title.find("Limit-cycle amplitude") != std::string::npos;
+  EXPECT_TRUE(plotted);
   bool noted = false;
   for (const std::string& n : r.notes)
     noted = noted || n.find("grew into a limit cycle") != std::string::npos;
