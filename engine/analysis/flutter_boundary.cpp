@@ -149,7 +149,7 @@ BracketResult search_flutter_speed(const ResponseRound& responses, const Bracket
     ++out.rounds;
     for (std::size_t i = 0; i < ubars.size(); ++i)
       out.trials.push_back({ubars[i], e[i].growth_rate_per_tbar, e[i].frequency_ratio, e[i].steps_per_tbar,
-                            out.rounds, e[i].limit_cycle, e[i].limit_cycle_alpha_amplitude_deg});
+                            out.rounds, e[i].limit_cycle_alpha_amplitude_deg});
   };
   auto room = [&] { return static_cast<int>(out.trials.size()) < options.max_evaluations; };
   run_round({options.ubar_low, options.ubar_high});

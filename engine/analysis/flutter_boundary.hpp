@@ -1,6 +1,7 @@
 #pragma once
 // Flutter boundaries: the Theodorsen flutter point with its tables, and the independent points of a
 // flutter sweep (each a Case of kind flutter that can run as its own job, e.g. a Slurm array task).
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -46,8 +47,10 @@ struct ResponseEstimate {
   double frequency_ratio = 0.0;
   double confidence = 0.0;
   double steps_per_tbar = 0.0;  // the time steps per tbar the response ran at (0: not a stepped run)
-  bool limit_cycle = false;     // it grew into a limit cycle: the growth rate is its onset's
-  double limit_cycle_alpha_amplitude_deg = std::numeric_limits<double>::quiet_NaN();  // NaN: none
+  // It grew into a limit cycle of this pitch amplitude (NaN: it did not); the growth rate is then
+  // its onset's.
+  double limit_cycle_alpha_amplitude_deg = std::numeric_limits<double>::quiet_NaN();
+  bool limit_cycle() const { return !std::isnan(limit_cycle_alpha_amplitude_deg); }
 };
 
 struct BracketOptions {
@@ -61,8 +64,8 @@ struct BracketTrial {
   double ubar, growth_rate_per_tbar, frequency_ratio;
   double steps_per_tbar = 0.0;  // ResponseEstimate::steps_per_tbar
   int round = 0;                // the round of the search it ran in (1, 2, ...)
-  bool limit_cycle = false;     // ResponseEstimate::limit_cycle
-  double limit_cycle_alpha_amplitude_deg = std::numeric_limits<double>::quiet_NaN();  // and its amplitude
+  double limit_cycle_alpha_amplitude_deg = std::numeric_limits<double>::quiet_NaN();  // ResponseEstimate's
+  bool limit_cycle() const { return !std::isnan(limit_cycle_alpha_amplitude_deg); }
 };
 
 struct BracketResult {

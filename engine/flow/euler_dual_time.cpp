@@ -28,7 +28,6 @@ InnerConvergence EulerSolver::step_dual_time(double dt, const InnerIterations& i
   DualTimeLevel level;
   const InnerConvergence convergence =
       dual_time_subiterations(dt, inner, on_sub, level, previous_step_reached_);
-  const std::string began = first_unphysical_;
   previous_step_reached_ = convergence.reached;
   if (options_.time_order >= 3 && history_ >= 1) {  // BDF3 keeps the level before the last
     std::swap(x_prev2_, x_prev_);
@@ -44,7 +43,7 @@ InnerConvergence EulerSolver::step_dual_time(double dt, const InnerIterations& i
   pose_ = level.pose;
   t_ += dt;
   static_geometry_ = mesh::compute_face_geometry(mesh_, topo_, x_);
-  check_state("at t = " + std::to_string(t_) + " c/a_inf (dual-time step)", began);
+  check_state("at t = " + std::to_string(t_) + " c/a_inf (dual-time step)", level.first_unphysical);
   return convergence;
 }
 
@@ -115,7 +114,6 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
   InnerConvergence out;
   double first = 0.0, rms_least = std::numeric_limits<double>::infinity();
   bool at_floor = false;
-  first_unphysical_.clear();
   IterateOrigin origin = extrapolate ? IterateOrigin::extrapolation : IterateOrigin::previous_level;
   for (int s = 0; s < inner.max_iterations; ++s) {
     const SectionPose next = on_sub(SubiterationInfo{s, t_ + dt, loads_of(U_, x_new, pose), origin});
@@ -163,8 +161,8 @@ InnerConvergence EulerSolver::dual_time_subiterations(double dt, const InnerIter
     // pass over the nodes a step, and where the residual has grown tenfold past the step's least or
     // is not a number), for the error if the step fails: later, the coarse levels' corrections
     // spread it to every node. A residual that is not a number stays so: the iterations end.
-    if (first_unphysical_.empty() && (s == 0 || !(rms <= 10.0 * rms_least)) && has_unphysical_node())
-      first_unphysical_ =
+    if (level.first_unphysical.empty() && (s == 0 || !(rms <= 10.0 * rms_least)) && has_unphysical_node())
+      level.first_unphysical =
           "in its iteration " + std::to_string(s + 1) + ", at " + unphysical_nodes_text(x_new);
     rms_least = std::min(rms_least, rms);
     if (!std::isfinite(rms)) break;

@@ -253,11 +253,11 @@ class EulerSolver {
     std::vector<double> V_n, V_new;
     std::vector<Conserved> U_n;
     SectionPose pose;
+    std::string first_unphysical;  // where the iterations first left a node unphysical (empty: nowhere)
   };
   /// The sub-iterations of a dual-time step on U_ (the rest of the state unchanged); `level` gets
   /// the old level and the new mesh. `predict`: start from the extrapolation 2 U_n - U_n-1 when
-  /// SolverOptions::dual_time_extrapolate asks for it. Where the iterations first left a node
-  /// unphysical goes to first_unphysical_.
+  /// SolverOptions::dual_time_extrapolate asks for it.
   InnerConvergence dual_time_subiterations(double dt, const InnerIterations& inner,
                                            const SubiterationCallback& on_sub, DualTimeLevel& level,
                                            bool predict);
@@ -270,7 +270,6 @@ class EulerSolver {
   SteadyResult iterate_steady(const SteadyControls& controls, const RunControl& control);
   int steady_iterations_done_ = 0;      // of the steady attempt running or last run
   int steady_coarse_levels_ = -1;       // coarse levels a steady iteration uses (-1: all)
-  std::string first_unphysical_;        // a dual-time step: where its iterations first left a node unphysical
   double steady_cfl_limit_ = 0.0;       // the steady Courant number after its ramp (0: options_.cfl)
   double steady_progress_floor_ = 0.0;  // the fraction a steady solve's attempts have reported
   double steady_cfl_ = 0.0;             // the steady iterations' Courant number now (0: options_.cfl)

@@ -157,7 +157,7 @@ FlutterResult run_flutter_by_responses(const simulation::Case& case_in, const Ru
   // The trials that grew into a limit cycle, its amplitude against Ubar (the transonic branch above
   // the flutter point); only where some did.
   if (std::any_of(b.trials.begin(), b.trials.end(),
-                  [](const analysis::BracketTrial& x) { return x.limit_cycle; })) {
+                  [](const analysis::BracketTrial& x) { return x.limit_cycle(); })) {
     t.views.push_back(simulation::plot_view(
         "Limit-cycle amplitude of the trials against Ubar", axis("ubar", "Ubar = U / (b ω_α)"),
         {axis("limit_cycle_alpha_amplitude_deg", "pitch amplitude", "deg")}, "points"));
@@ -166,7 +166,7 @@ FlutterResult run_flutter_by_responses(const simulation::Case& case_in, const Ru
   r.tables.push_back(t);
   std::string cycling;
   for (const analysis::BracketTrial& x : b.trials)
-    if (x.limit_cycle) cycling += (cycling.empty() ? "" : ", ") + general_text(x.ubar, 6);
+    if (x.limit_cycle()) cycling += (cycling.empty() ? "" : ", ") + general_text(x.ubar, 6);
   if (!cycling.empty())
     r.notes.push_back("the trials at Ubar " + cycling +
                       " grew into a limit cycle: their growth rate is the onset's, over the first quarter of "
@@ -208,8 +208,7 @@ analysis::ResponseEstimate response_estimate(const simulation::Case& c, double u
   // the small motion grew at the onset's rate.
   if (d.limit_cycle.value_or(false) && d.limit_cycle_onset_growth_rate_per_tbar) {
     e.growth_rate_per_tbar = *d.limit_cycle_onset_growth_rate_per_tbar;
-    e.limit_cycle = true;
-    e.limit_cycle_alpha_amplitude_deg = d.limit_cycle_alpha_amplitude_deg.value_or(nan);
+    e.limit_cycle_alpha_amplitude_deg = *d.limit_cycle_alpha_amplitude_deg;
   }
   return e;
 }

@@ -60,8 +60,8 @@ ForcedResult run_forced(const Case& c, const RunControl& control, long max_histo
   // The history: every k-th step beyond max_history_rows (and the last); the summary's loads: every
   // step of the last two cycles and one, by their step number (the same numbers as a history of
   // every step would give it).
-  const long record_stride = std::max(
-      1L, static_cast<long>(std::ceil(static_cast<double>(n_steps) / std::max(1L, max_history_rows))));
+  const long record_stride =
+      simulation::history_record_stride(static_cast<double>(n_steps), max_history_rows);
   h.step_stride = static_cast<int>(record_stride);
   const long tail_first = std::max(0L, n_steps - 2L * steps_per_cycle - 1L);
   std::vector<double> cl_tail, cm_tail;

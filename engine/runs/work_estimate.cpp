@@ -266,10 +266,10 @@ double add_forced(const Case& c, WorkEstimate& e) {
 
 }  // namespace
 
-double history_rows_of(double steps, int stride, double record_limit) {
+double history_rows_of(double steps, int stride, long record_limit) {
   if (!(steps > 0.0)) return 1.0;
-  // k = ceil(steps / record_limit); rows at steps 0, k, 2k, ... and the last.
-  const double k = std::max(1.0, std::ceil(steps / record_limit));
+  // Rows at steps 0, k, 2k, ... and the last.
+  const double k = static_cast<double>(simulation::history_record_stride(steps, record_limit));
   const double recorded = std::floor(steps / k) + 1.0 + (std::fmod(steps, k) != 0.0 ? 1.0 : 0.0);
   // thin_history: every (stride / k)-th row and the last.
   const double every = std::max(1.0, std::floor(std::max(1, stride) / k));
@@ -278,8 +278,7 @@ double history_rows_of(double steps, int stride, double record_limit) {
 }
 
 double history_rows_of(double steps, int stride) {
-  return history_rows_of(steps, stride,
-                         static_cast<double>(simulation::CoupledRunOptions{}.max_history_rows));
+  return history_rows_of(steps, stride, simulation::CoupledRunOptions{}.max_history_rows);
 }
 
 WorkEstimate estimate_work(const Case& c) {

@@ -96,7 +96,7 @@ WorkEstimate estimate_work(const simulation::Case& c);
 /// Rows of a result's history of a run of `steps` time steps at output.history_stride `stride`:
 /// the rows the run records (its first, every k-th step, the last; k = ceil(steps / record_limit))
 /// that runs::thin_history keeps.
-double history_rows_of(double steps, int stride, double record_limit);
+double history_rows_of(double steps, int stride, long record_limit);
 /// history_rows_of at the runs' own bound (CoupledRunOptions::max_history_rows; kind forced keeps
 /// the same, runs::run_forced).
 double history_rows_of(double steps, int stride);

@@ -127,8 +127,7 @@ void CoupledRun::initialize(const structure::SectionState& state) {
   snapshots_.clear();
   next_snapshot_ = 0;
   const double steps = std::ceil(2.0 * pi * options_.tbar_end / dtau_ - 1e-9);
-  record_stride_ =
-      std::max(1L, static_cast<long>(std::ceil(steps / std::max(1L, options_.max_history_rows))));
+  record_stride_ = history_record_stride(steps, options_.max_history_rows);
   history_.step_stride = static_cast<int>(record_stride_);
   last_recorded_step_ = -1;
   model_->initialize(state);

@@ -48,6 +48,8 @@
 // (tbar, delta) at the first step boundary at or after tbar (the paper's -0.01 b omega_alpha step is
 // delta_xi_rate = -0.01). The flow's history (lag states, flow field) is kept across the jump.
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -167,6 +169,12 @@ double stop_alpha_rad(const Case& c, StoppingRun run);
 /// The paper's accelerometer scaling: an acceleration d2(z/b)/d(tau)2 times 100 c gamma / a_inf^2
 /// is 200 gamma (M / Ubar)^2 times it (b omega_alpha = M a_inf / Ubar).
 double paper_accelerometer_scale(double mach, double ubar);
+
+/// Steps between the rows of a history of `steps` steps kept to `max_rows` rows: k = ceil(steps /
+/// max_rows), at least 1 (CoupledRunOptions::max_history_rows; kind forced keeps the same rule).
+inline long history_record_stride(double steps, long max_rows) {
+  return std::max(1L, static_cast<long>(std::ceil(steps / static_cast<double>(std::max(1L, max_rows)))));
+}
 
 struct CoupledRunOptions {
   double tbar_end = 30.0;        // is_finished() once tbar reaches this

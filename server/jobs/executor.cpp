@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <iostream>
 #include <random>
 
 #include "server/json/case_json.hpp"
@@ -49,6 +51,24 @@ std::string run_to_result_text(const JobRunner& runner, const simulation::Valida
                                const RunControl& control) {
   const simulation::RunResult r = runner(c, control);
   return server::to_json_text(server::result_to_json(r, c));
+}
+
+void report_storage_wait(const ExecutorContext& ctx, store::JobId id, const std::string& reason) {
+  std::cerr << "flutterlab: job " << id << ": the result could not be stored: " << reason << "\n";
+  try {
+    bool cancel = false;
+    const store::ProgressUpdate u{1.0,
+                                  "computed; the result could not be stored (" + reason + "), trying again",
+                                  std::nullopt, std::nullopt};
+    ctx.store->record_progress(id, ctx.owner, u, ctx.lease_seconds, cancel);
+    ctx.events->notify();
+  } catch (const std::exception&) {
+  }
+}
+
+StorageFailed storage_given_up(const std::string& reason, double waited_seconds) {
+  return StorageFailed("the result could not be stored: " + reason + " (tried for " +
+                       std::to_string(std::lround(waited_seconds)) + " s)");
 }
 
 }  // namespace flutterlab::jobs

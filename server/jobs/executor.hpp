@@ -63,6 +63,13 @@ const std::string& process_owner_id();
 /// the same pid); true when it may be alive (then only its lease expiring frees its jobs).
 bool owner_is_alive(const std::string& owner);
 
+/// A job's result the disk refused (`reason`), to be tried again: said on stderr and in the job's
+/// stage ("computed; the result could not be stored (reason), trying again"; advisory, as the store
+/// may be on the same full disk).
+void report_storage_wait(const ExecutorContext& ctx, store::JobId id, const std::string& reason);
+/// The error of a result given up on after `waited_seconds` of trying (job error kind storage).
+StorageFailed storage_given_up(const std::string& reason, double waited_seconds);
+
 /// The result of a case as the document stored and served (result_to_json), or throws.
 std::string run_to_result_text(const JobRunner& runner, const simulation::ValidatedCase& c,
                                const RunControl& control);

@@ -225,18 +225,8 @@ StoredFile LocalPoolExecutor::store_result(const JobRecord& job, const std::stri
       error = e.what();
     }
     const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (waited >= ctx_.storage_retry_seconds)
-      throw StorageFailed("the result could not be stored: " + error + " (tried for " +
-                          std::to_string(static_cast<long>(std::lround(waited))) + " s)");
-    std::cerr << "flutterlab: job " << job.id << ": the result could not be stored: " << error << "\n";
-    try {  // the job says why it waits (advisory: the store may be on the same full disk)
-      bool cancel = false;
-      store::ProgressUpdate u{1.0, "computed; the result could not be stored (" + error + "), trying again",
-                              std::nullopt, std::nullopt};
-      ctx_.store->record_progress(job.id, ctx_.owner, u, ctx_.lease_seconds, cancel);
-      ctx_.events->notify();
-    } catch (const std::exception&) {
-    }
+    if (waited >= ctx_.storage_retry_seconds) throw storage_given_up(error, waited);
+    report_storage_wait(ctx_, job.id, error);
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait);
     while (std::chrono::steady_clock::now() < until) {
       if (running.stop) throw Cancelled();  // shutting down: run again; canceled: canceled

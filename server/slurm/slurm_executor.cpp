@@ -218,7 +218,7 @@ void SlurmExecutor::follow(JobId id) {
     //    that fails (a full disk) leaves the job followed: the tasks' results stay on the shared
     //    disk and the next poll tries again, for ExecutorContext::storage_retry_seconds.
     const simulation::ValidatedCase c = server::case_from_json(json::parse(job->case_json));
-    const auto write_result = [&](const std::string& hash, const std::string& text) {
+    const auto store = [&](const std::string& hash, const std::string& text) {
       try {
         const StoredFile f = ctx_.write_result(ctx_.data_dir, hash, text);
         storage_failing_since_.erase(id);
@@ -229,8 +229,7 @@ void SlurmExecutor::follow(JobId id) {
         const double waited = std::chrono::duration<double>(now - since).count();
         if (waited >= ctx_.storage_retry_seconds) {
           storage_failing_since_.erase(id);
-          throw StorageFailed("the result could not be stored: " + std::string(e.what()) + " (tried for " +
-                              std::to_string(static_cast<long>(std::lround(waited))) + " s)");
+          throw storage_given_up(e.what(), waited);
         }
         throw StorageWait(e.what());
       }
@@ -244,24 +243,18 @@ void SlurmExecutor::follow(JobId id) {
       if (!p.cached) {
         const std::string& hash = p.hash;
         if (!find_intact_result(*ctx_.store, ctx_.data_dir, hash)) {
-          const StoredFile f = write_result(hash, text);
+          const StoredFile f = store(hash, text);
           ctx_.store->record_result(hash, f.relative_path, f.sha256, engine_version);
         }
       }
     }
     const simulation::RunResult gathered = runs::gather_points(c, results);
-    const StoredFile f = write_result(job->input_hash, server::result_to_json(gathered, c).dump());
+    const StoredFile f = store(job->input_hash, server::result_to_json(gathered, c).dump());
     ctx_.store->complete_succeeded(id, ctx_.owner, f.relative_path, false, engine_version, f.sha256);
     arrays_.finish(id);
     ctx_.events->notify();
   } catch (const StorageWait& e) {
-    std::cerr << "flutterlab: job " << id << ": the result could not be stored: " << e.what() << "\n";
-    bool cancel = false;
-    store::ProgressUpdate u{
-        1.0, "computed; the result could not be stored (" + std::string(e.what()) + "), trying again",
-        std::nullopt, std::nullopt};
-    ctx_.store->record_progress(id, ctx_.owner, u, ctx_.lease_seconds, cancel);
-    ctx_.events->notify();
+    report_storage_wait(ctx_, id, e.what());
   } catch (const StorageFailed& e) {
     ctx_.store->complete_failed(id, ctx_.owner, JobError{"storage", e.what(), ""});
     arrays_.finish(id);

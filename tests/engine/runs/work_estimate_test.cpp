@@ -226,7 +226,7 @@ TEST(WorkEstimate, HistoryRowsFollowTheRecordingAndTheStrideRules) {
   for (int trial = 0; trial < 400; ++trial) {
     const long steps = steps_of(rng), limit = limit_of(rng);
     const int stride = trial % 4 == 0 ? 1 : stride_of(rng);
-    EXPECT_EQ(history_rows_of(static_cast<double>(steps), stride, static_cast<double>(limit)),
+    EXPECT_EQ(history_rows_of(static_cast<double>(steps), stride, limit),
               rows_by_the_rules(steps, stride, limit))
         << steps << " steps, stride " << stride << ", limit " << limit;
   }
