@@ -53,17 +53,21 @@ std::string run_to_result_text(const JobRunner& runner, const simulation::Valida
   return server::to_json_text(server::result_to_json(r, c));
 }
 
-void report_storage_wait(const ExecutorContext& ctx, store::JobId id, const std::string& reason) {
+StorageWaitAnswer report_storage_wait(const ExecutorContext& ctx, store::JobId id,
+                                      const std::string& reason) {
   std::cerr << "flutterlab: job " << id << ": the result could not be stored: " << reason << "\n";
   try {
     bool cancel = false;
     const store::ProgressUpdate u{1.0,
                                   "computed; the result could not be stored (" + reason + "), trying again",
                                   std::nullopt, std::nullopt};
-    ctx.store->record_progress(id, ctx.owner, u, ctx.lease_seconds, cancel);
+    const bool mine = ctx.store->record_progress(id, ctx.owner, u, ctx.lease_seconds, cancel);
     ctx.events->notify();
-  } catch (const std::exception&) {
+    if (!mine) return StorageWaitAnswer::not_mine;
+    if (cancel) return StorageWaitAnswer::canceled;
+  } catch (const std::exception&) {  // the store on the same full disk: keep trying
   }
+  return StorageWaitAnswer::keep_trying;
 }
 
 StorageFailed storage_given_up(const std::string& reason, double waited_seconds) {

@@ -65,8 +65,10 @@ bool owner_is_alive(const std::string& owner);
 
 /// A job's result the disk refused (`reason`), to be tried again: said on stderr and in the job's
 /// stage ("computed; the result could not be stored (reason), trying again"; advisory, as the store
-/// may be on the same full disk).
-void report_storage_wait(const ExecutorContext& ctx, store::JobId id, const std::string& reason);
+/// may be on the same full disk). Returns what the store answered: keep trying, the job was
+/// canceled, or it is no longer this owner's (its lease ran out and another worker took it).
+enum class StorageWaitAnswer { keep_trying, canceled, not_mine };
+StorageWaitAnswer report_storage_wait(const ExecutorContext& ctx, store::JobId id, const std::string& reason);
 /// The error of a result given up on after `waited_seconds` of trying (job error kind storage).
 StorageFailed storage_given_up(const std::string& reason, double waited_seconds);
 

@@ -111,6 +111,7 @@ std::string JobService::result_text(const store::JobRecord& job) {
     return read_result(data_dir_, *job.result_path, sha256);
   } catch (const ResultLost& e) {
     store_.forget_result(job.input_hash, e.what());
+    set_aside_damaged(data_dir_, *job.result_path);
     events_.notify();
     throw;
   }

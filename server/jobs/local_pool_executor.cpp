@@ -141,6 +141,17 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
             ctx_.store->complete_succeeded(job.id, ctx_.owner, r->path, true, engine_version, r->sha256);
           },
           job.id);
+    } else if (const std::optional<StoredFile> w = find_unrecorded_result(ctx_.data_dir, job.input_hash)) {
+      // Computed before, by this job or one like it, but the store never took the row: taken, not
+      // computed again.
+      std::cerr << "flutterlab: job " << job.id << ": takes the result " << w->relative_path
+                << ", written before but not recorded\n";
+      record_end(
+          [&] {
+            ctx_.store->complete_succeeded(job.id, ctx_.owner, w->relative_path, false, engine_version,
+                                           w->sha256);
+          },
+          job.id);
     } else {
       // The stored canonical case, read and validated once here (the store is a boundary: a job
       // may have been queued by another process); the runner takes it as it is.
@@ -213,8 +224,7 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
   forget(job.id);
 }
 
-StoredFile LocalPoolExecutor::store_result(const JobRecord& job, const std::string& text,
-                                           const Running& running) {
+StoredFile LocalPoolExecutor::store_result(const JobRecord& job, const std::string& text, Running& running) {
   const auto start = std::chrono::steady_clock::now();
   double wait = 1.0;
   for (;;) {
@@ -226,7 +236,15 @@ StoredFile LocalPoolExecutor::store_result(const JobRecord& job, const std::stri
     }
     const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (waited >= ctx_.storage_retry_seconds) throw storage_given_up(error, waited);
-    report_storage_wait(ctx_, job.id, error);
+    switch (report_storage_wait(ctx_, job.id, error)) {
+      case StorageWaitAnswer::keep_trying:
+        break;
+      case StorageWaitAnswer::canceled:
+        running.canceled_by_user = true;
+        throw Cancelled();
+      case StorageWaitAnswer::not_mine:  // its lease ran out and another worker has it: let go
+        throw Cancelled();
+    }
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait);
     while (std::chrono::steady_clock::now() < until) {
       if (running.stop) throw Cancelled();  // shutting down: run again; canceled: canceled

@@ -35,9 +35,9 @@ class LocalPoolExecutor final : public Executor {
   void housekeeping_loop();
   void run_one(const store::JobRecord& job);
   /// Writes the job's result file, trying again while the write fails (ExecutorContext::
-  /// storage_retry_seconds); throws Cancelled when the job is stopped meanwhile, StorageFailed
-  /// when the time is up.
-  StoredFile store_result(const store::JobRecord& job, const std::string& text, const Running& running);
+  /// storage_retry_seconds); throws Cancelled when the job is stopped, canceled or no longer this
+  /// owner's meanwhile, StorageFailed when the time is up.
+  StoredFile store_result(const store::JobRecord& job, const std::string& text, Running& running);
   void forget(store::JobId id);
 
   ExecutorContext ctx_;

@@ -8,9 +8,12 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "engine/core/version.hpp"
 #include "server/jobs/case_hash.hpp"
+#include "server/json/case_json.hpp"
 
 namespace flutterlab::jobs {
 namespace fs = std::filesystem;
@@ -121,8 +124,32 @@ std::optional<store::ResultEntry> find_intact_result(store::JobStore& store, con
     return entry;
   } catch (const ResultLost& e) {
     store.forget_result(input_hash, e.what());
+    set_aside_damaged(data_dir, entry->path);
     return std::nullopt;
   }
+}
+
+std::optional<StoredFile> find_unrecorded_result(const fs::path& data_dir, const std::string& input_hash) {
+  const std::string relative = result_relative_path(input_hash);
+  std::error_code ec;
+  if (!fs::is_regular_file(data_dir / relative, ec)) return std::nullopt;
+  try {
+    std::string text = read_file(data_dir / relative);
+    const nlohmann::json doc = nlohmann::json::parse(text);
+    if (!doc.is_object() || doc.value("engine_version", std::string()) != engine_version ||
+        !doc.contains("summary") ||
+        input_hash_of(server::case_from_json(doc.at("case")).value()) != input_hash)
+      return std::nullopt;
+    return StoredFile{relative, sha256_hex(text)};
+  } catch (const std::exception&) {  // not JSON, not a case of ours: computed again, and overwritten
+    return std::nullopt;
+  }
+}
+
+void set_aside_damaged(const fs::path& data_dir, const std::string& relative_path) {
+  std::error_code ec;
+  const fs::path p = data_dir / relative_path;
+  if (fs::exists(p, ec)) fs::rename(p, fs::path(p) += ".damaged", ec);
 }
 
 int remove_orphaned_temporaries(const fs::path& data_dir) {

@@ -49,10 +49,21 @@ std::string read_result(const std::filesystem::path& data_dir, const std::string
                         const std::optional<std::string>& sha256);
 
 /// The cached result of `input_hash` when its file is whole; a damaged or missing one is dropped
-/// from the cache (so the case is computed again) and nullopt returned.
+/// from the cache (so the case is computed again; set_aside_damaged) and nullopt returned.
 std::optional<store::ResultEntry> find_intact_result(store::JobStore& store,
                                                      const std::filesystem::path& data_dir,
                                                      const std::string& input_hash);
+
+/// A result file of `input_hash` written but never recorded: the store did not take the job's row
+/// (or the process stopped between the two). Found when it is a whole result document of this
+/// engine whose case has this hash, so the job that runs it again takes it instead of computing;
+/// nullopt otherwise. Returns where it is and its SHA-256.
+std::optional<StoredFile> find_unrecorded_result(const std::filesystem::path& data_dir,
+                                                 const std::string& input_hash);
+
+/// Moves a result file found damaged to `<file>.damaged`, kept for a person to look at and never
+/// taken by find_unrecorded_result. Nothing happens when it is missing.
+void set_aside_damaged(const std::filesystem::path& data_dir, const std::string& relative_path);
 
 /// Removes temporary files of result writes that no running process owns (a crash or a failed
 /// write left them). Returns how many.

@@ -218,39 +218,45 @@ void SlurmExecutor::follow(JobId id) {
     //    that fails (a full disk) leaves the job followed: the tasks' results stay on the shared
     //    disk and the next poll tries again, for ExecutorContext::storage_retry_seconds.
     const simulation::ValidatedCase c = server::case_from_json(json::parse(job->case_json));
+    // A write or a row the store refuses: tried again at the next poll, until the time is up.
+    const auto wait_or_give_up = [&](const std::string& reason) {
+      const auto now = std::chrono::steady_clock::now();
+      const auto since = storage_failing_since_.try_emplace(id, now).first->second;
+      const double waited = std::chrono::duration<double>(now - since).count();
+      if (waited < ctx_.storage_retry_seconds) throw StorageWait(reason);
+      storage_failing_since_.erase(id);
+      throw storage_given_up(reason, waited);
+    };
     const auto store = [&](const std::string& hash, const std::string& text) {
       try {
-        const StoredFile f = ctx_.write_result(ctx_.data_dir, hash, text);
-        storage_failing_since_.erase(id);
-        return f;
+        return ctx_.write_result(ctx_.data_dir, hash, text);
       } catch (const std::exception& e) {
-        const auto now = std::chrono::steady_clock::now();
-        const auto since = storage_failing_since_.try_emplace(id, now).first->second;
-        const double waited = std::chrono::duration<double>(now - since).count();
-        if (waited >= ctx_.storage_retry_seconds) {
-          storage_failing_since_.erase(id);
-          throw storage_given_up(e.what(), waited);
-        }
-        throw StorageWait(e.what());
+        wait_or_give_up(e.what());
+        throw;  // not reached: wait_or_give_up throws
       }
     };
-    std::vector<simulation::RunResult> results;
-    for (const store::ClusterPoint& p : points) {
-      const fs::path file =
-          p.cached ? ctx_.data_dir / *p.cached : server::SlurmClient::result_path(array, *p.task);
-      const std::string text = read_file(file);
-      results.push_back(server::result_from_json(json::parse(text)));
-      if (!p.cached) {
-        const std::string& hash = p.hash;
-        if (!find_intact_result(*ctx_.store, ctx_.data_dir, hash)) {
-          const StoredFile f = store(hash, text);
-          ctx_.store->record_result(hash, f.relative_path, f.sha256, engine_version);
+    try {
+      std::vector<simulation::RunResult> results;
+      for (const store::ClusterPoint& p : points) {
+        const fs::path file =
+            p.cached ? ctx_.data_dir / *p.cached : server::SlurmClient::result_path(array, *p.task);
+        const std::string text = read_file(file);
+        results.push_back(server::result_from_json(json::parse(text)));
+        if (!p.cached) {
+          const std::string& hash = p.hash;
+          if (!find_intact_result(*ctx_.store, ctx_.data_dir, hash)) {
+            const StoredFile f = store(hash, text);
+            ctx_.store->record_result(hash, f.relative_path, f.sha256, engine_version);
+          }
         }
       }
+      const simulation::RunResult gathered = runs::gather_points(c, results);
+      const StoredFile f = store(job->input_hash, server::result_to_json(gathered, c).dump());
+      ctx_.store->complete_succeeded(id, ctx_.owner, f.relative_path, false, engine_version, f.sha256);
+    } catch (const store::DatabaseError& e) {
+      wait_or_give_up(e.what());  // the store refused a row (its disk is full): not the job's failure
     }
-    const simulation::RunResult gathered = runs::gather_points(c, results);
-    const StoredFile f = store(job->input_hash, server::result_to_json(gathered, c).dump());
-    ctx_.store->complete_succeeded(id, ctx_.owner, f.relative_path, false, engine_version, f.sha256);
+    storage_failing_since_.erase(id);
     arrays_.finish(id);
     ctx_.events->notify();
   } catch (const StorageWait& e) {
