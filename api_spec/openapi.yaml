@@ -1592,10 +1592,13 @@ components:
           properties:
             name:
               type: string
+              enum: [ processes, local, slurm ]
+              description: where jobs run (`flutterlab serve --executor`); processes, the default, runs each worker as a process of its own, so a crash of a job ends that worker and never the server
             workers:
               type: integer
             busy:
               type: integer
+              description: the jobs running now
         connections:
           type: object
           description: open HTTP connections, those waiting for or reading a request, and open event streams

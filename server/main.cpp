@@ -22,7 +22,8 @@ const Command commands[] = {
     {"presets", flutterlab::cli::presets_command, "presets: the named cases"},
     {"scale", flutterlab::cli::scale_command, "scale ...: aeroelastic scaling, JSON in and out"},
     {"serve", flutterlab::cli::serve_command,
-     "serve [--host H] [--port P] [--data DIR] [--web DIR] [--workers N] [--token T] [--executor local|slurm "
+     "serve [--host H] [--port P] [--data DIR] [--web DIR] [--workers N] [--token T] [--executor "
+     "processes|local|slurm "
      "--shared-dir D [--partition P] [--account A] [--array-parallel K] [--time-limit T]]: the REST API and "
      "web pages"},
     {"worker", flutterlab::cli::worker_command,

@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "server/jobs/local_pool_executor.hpp"
+#include "server/jobs/process_pool_executor.hpp"
 #include "server/jobs/result_files.hpp"
 #include "server/slurm/slurm_executor.hpp"
 #include "server/store/job_store.hpp"
@@ -11,11 +12,13 @@
 namespace flutterlab::app {
 
 namespace {
-/// The executor the options name: the local worker pool, or Slurm job arrays.
+/// The executor the options name: the local worker pool, worker processes, or Slurm job arrays.
 std::unique_ptr<jobs::Executor> make_executor(const ServerOptions& o, jobs::ExecutorContext ctx) {
   ctx.write_result = o.write_result;
   ctx.storage_retry_seconds = o.storage_retry_seconds;
   if (o.executor == "slurm") return std::make_unique<jobs::SlurmExecutor>(std::move(ctx), o.slurm);
+  if (o.executor == "processes")
+    return std::make_unique<jobs::ProcessPoolExecutor>(std::move(ctx), o.workers, o.worker_command);
   return std::make_unique<jobs::LocalPoolExecutor>(std::move(ctx), o.workers);
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "server/http/http_server.hpp"
 #include "server/jobs/executor.hpp"
@@ -20,8 +21,12 @@ struct ServerOptions : http::HttpOptions {
   int workers = 1;  // solver threads
   jobs::ServiceLimits limits;
   double lease_seconds = 30.0;
-  std::string executor = "local";  // local: the worker pool; slurm: job arrays (issue 8)
-  server::SlurmOptions slurm;      // with executor slurm
+  // local: the worker pool's threads; processes: worker processes of their own
+  // (ProcessPoolExecutor); slurm: job arrays (issue 8)
+  std::string executor = "local";
+  // With executor processes: the argv that starts one worker process (serve_main makes it).
+  std::vector<std::string> worker_command;
+  server::SlurmOptions slurm;  // with executor slurm
   // A result the disk refuses is tried again for this long (jobs::ExecutorContext).
   double storage_retry_seconds = 600.0;
   jobs::ExecutorContext::WriteResult write_result = jobs::write_result;  // tests put a full disk here

@@ -1,8 +1,11 @@
 #include "server/app/serve.hpp"
 
+#include <poll.h>
 #include <pthread.h>
 #include <signal.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <condition_variable>
 #include <iostream>
 #include <mutex>
@@ -66,31 +69,55 @@ int serve(const ServerOptions& options, jobs::JobRunner runner) {
   return 0;
 }
 
-int work(const std::filesystem::path& data_dir, int workers, jobs::JobRunner runner) {
-  std::filesystem::create_directories(data_dir);
-  store::JobStore store(data_dir / "flutterlab.sqlite3");
+int work(const WorkOptions& o, jobs::JobRunner runner) {
+  std::filesystem::create_directories(o.data_dir);
+  store::JobStore store(o.data_dir / "flutterlab.sqlite3");
   jobs::JobEvents events;
-  jobs::LocalPoolExecutor executor(
-      jobs::ExecutorContext{&store, &events, data_dir, std::move(runner), jobs::process_owner_id(), 30.0},
-      workers);
+  jobs::ExecutorContext ctx{&store,         &events, o.data_dir, std::move(runner), jobs::process_owner_id(),
+                            o.lease_seconds};
+  ctx.storage_retry_seconds = o.storage_retry_seconds;
+  jobs::LocalPoolExecutor executor(std::move(ctx), o.workers, o.core_share);
   executor.start();
   std::cout << nlohmann::json{{"worker", jobs::process_owner_id()},
-                              {"data", data_dir.string()},
-                              {"workers", workers}}
+                              {"data", o.data_dir.string()},
+                              {"workers", o.workers}}
                    .dump()
             << std::endl;
   std::mutex m;
   std::condition_variable cv;
   bool stop = false;
-  StopSignalWatcher watcher([&] {
+  const auto stop_now = [&] {
     std::lock_guard lock(m);
     stop = true;
     cv.notify_all();
-  });
+  };
+  StopSignalWatcher watcher(stop_now);
+  std::thread wake;
+  if (o.wake_fd >= 0)
+    wake = std::thread([&] {
+      for (;;) {
+        {
+          std::lock_guard lock(m);
+          if (stop) return;
+        }
+        pollfd p{o.wake_fd, POLLIN, 0};
+        if (::poll(&p, 1, 200) <= 0) continue;
+        char bytes[64];
+        const ssize_t n = ::read(o.wake_fd, bytes, sizeof bytes);
+        if (n > 0)
+          executor.job_queued();
+        else if (n == 0 || errno != EINTR) {
+          std::cerr << "flutterlab: worker: the server is gone; stopping\n";
+          stop_now();
+          return;
+        }
+      }
+    });
   {
     std::unique_lock lock(m);
     cv.wait(lock, [&] { return stop; });
   }
+  if (wake.joinable()) wake.join();
   executor.stop();
   watcher.finish();
   return 0;

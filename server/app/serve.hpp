@@ -33,8 +33,20 @@ jobs::JobRunner engine_runner();
 /// Throws what building or binding the server throws.
 int serve(const ServerOptions& options, jobs::JobRunner runner);
 
-/// Runs the queued jobs of `data_dir` on `workers` threads until a stop signal (after
-/// block_stop_signals()); prints the worker line on stdout; returns 0.
-int work(const std::filesystem::path& data_dir, int workers, jobs::JobRunner runner);
+/// What `flutterlab worker` (and a worker process of `serve --executor processes`) runs with.
+struct WorkOptions {
+  std::filesystem::path data_dir = "var";
+  int workers = 1;     // threads taking jobs
+  int core_share = 0;  // jobs sharing the cores (LocalPoolExecutor); 0: workers
+  double lease_seconds = 30.0;
+  double storage_retry_seconds = 600.0;
+  // A worker process's wake pipe from its server (-1: none): a byte means a job was queued; its
+  // end means the server is gone, and the worker stops as on SIGTERM.
+  int wake_fd = -1;
+};
+
+/// Runs the queued jobs of the data folder until a stop signal (after block_stop_signals());
+/// prints the worker line on stdout; returns 0.
+int work(const WorkOptions& options, jobs::JobRunner runner);
 
 }  // namespace flutterlab::app

@@ -1,4 +1,5 @@
 // flutterlab serve: the REST API, the job queue and the web pages (issue 6).
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -29,6 +30,7 @@ int parse_int(const std::string& flag, const std::string& v, int lo, int hi) {
 
 app::ServerOptions parse_serve_options(const Args& args) {
   app::ServerOptions o;
+  o.executor = "processes";  // a fault of the engine ends a worker process, never the server
   if (const char* t = std::getenv("FLUTTERLAB_TOKEN")) o.token = t;
   if (std::filesystem::is_directory("web")) o.web_dir = "web";
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -69,8 +71,8 @@ app::ServerOptions parse_serve_options(const Args& args) {
       o.max_event_streams = parse_int(a, value(), 1, 1024);
     else if (a == "--executor") {
       o.executor = value();
-      if (o.executor != "local" && o.executor != "slurm")
-        throw InvalidInput("argv", "--executor is local or slurm");
+      if (o.executor != "local" && o.executor != "processes" && o.executor != "slurm")
+        throw InvalidInput("argv", "--executor is local, processes or slurm");
     } else if (a == "--partition")
       o.slurm.partition = value();
     else if (a == "--account")
@@ -101,10 +103,51 @@ app::ServerOptions parse_serve_options(const Args& args) {
   return o;
 }
 
-int serve_main(const Args& args, jobs::JobRunner runner) {
+namespace {
+/// One worker process of `--executor processes`: `--worker-process --data D --core-share N
+/// --lease-seconds L --storage-retry-seconds S --wake-fd 3`, as the server writes it (worker_command).
+int worker_process_main(const Args& args, jobs::JobRunner runner) {
+  app::WorkOptions o;
+  for (std::size_t i = 1; i + 1 < args.size(); i += 2) {
+    const std::string& a = args[i];
+    const std::string& v = args[i + 1];
+    if (a == "--data")
+      o.data_dir = v;
+    else if (a == "--core-share")
+      o.core_share = parse_int(a, v, 1, 64);
+    else if (a == "--lease-seconds")
+      o.lease_seconds = parse_int(a, v, 1, 86400);
+    else if (a == "--storage-retry-seconds")
+      o.storage_retry_seconds = parse_int(a, v, 0, 86400);
+    else if (a == "--wake-fd")
+      o.wake_fd = parse_int(a, v, 0, 1 << 20);
+    else
+      throw InvalidInput("argv", "unknown worker-process option " + a);
+  }
+  return app::work(o, std::move(runner));
+}
+}  // namespace
+
+std::vector<std::string> worker_command(const app::ServerOptions& o, const std::vector<std::string>& prefix) {
+  std::vector<std::string> argv{std::filesystem::read_symlink("/proc/self/exe").string()};
+  argv.insert(argv.end(), prefix.begin(), prefix.end());
+  for (const std::string& a :
+       {std::string("--worker-process"), std::string("--data"),
+        std::filesystem::absolute(o.data_dir).string(), std::string("--core-share"),
+        std::to_string(o.workers), std::string("--lease-seconds"),
+        std::to_string(std::lround(o.lease_seconds)), std::string("--storage-retry-seconds"),
+        std::to_string(std::lround(o.storage_retry_seconds)), std::string("--wake-fd"), std::string("3")})
+    argv.push_back(a);
+  return argv;
+}
+
+int serve_main(const Args& args, jobs::JobRunner runner, const std::vector<std::string>& command_prefix) {
   app::block_stop_signals();  // before any thread starts, so only the watcher receives them
   try {
-    return app::serve(parse_serve_options(args), std::move(runner));
+    if (!args.empty() && args[0] == "--worker-process") return worker_process_main(args, std::move(runner));
+    app::ServerOptions o = parse_serve_options(args);
+    if (o.executor == "processes") o.worker_command = worker_command(o, command_prefix);
+    return app::serve(o, std::move(runner));
   } catch (const InvalidInput& e) {
     std::cerr << server::input_error_json(e, 400).dump() << "\n";
     return 2;
@@ -126,16 +169,21 @@ int serve_command(const Args& args) {
              "                        [--max-event-streams N] [--header-timeout S] [--body-timeout S] "
              "[--access-log]\n"
              "                        [--storage-retry-seconds S]\n"
-             "                        [--executor local|slurm --shared-dir D [--partition P] [--account A]\n"
-             "                         [--array-parallel K] [--time-limit T] [--flutterlab-binary PATH]]\n"
+             "                        [--executor processes|local|slurm --shared-dir D [--partition P]\n"
+             "                         [--account A] [--array-parallel K] [--time-limit T]\n"
+             "                         [--flutterlab-binary PATH]]\n"
              "  the REST API (/v1), the job queue and the web pages; defaults: 127.0.0.1:8080, data in "
              "./var,\n"
              "  1 worker, 16 HTTP threads, 8 event streams, 5 s for the headers, 10 s for the body,\n"
-             "  600 s of trying again to store a result the disk refuses.\n"
+             "  600 s of trying again to store a result the disk refuses. Executor processes (the "
+             "default):\n"
+             "  each worker a process of its own, so a crash of a job ends that worker, never the "
+             "server;\n"
+             "  local: worker threads of the server.\n"
              "  Limits and what is refused: docs/api.md\n";
       return 0;
     }
-  return serve_main(args, app::engine_runner());
+  return serve_main(args, app::engine_runner(), {"serve"});
 }
 
 }  // namespace flutterlab::cli

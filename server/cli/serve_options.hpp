@@ -11,6 +11,12 @@ app::ServerOptions parse_serve_options(const Args& args);
 
 /// Serves with `runner` until a stop signal: the body of `flutterlab serve`, shared with the test
 /// server of tests/server (which plugs in a controllable computation). Returns the exit code.
-int serve_main(const Args& args, jobs::JobRunner runner);
+/// `command_prefix`: the arguments that lead this executable to serve_main ({"serve"} for
+/// flutterlab), so that with `--executor processes` its worker processes run this same binary with
+/// the same runner (args starting with --worker-process: one worker process).
+int serve_main(const Args& args, jobs::JobRunner runner, const std::vector<std::string>& command_prefix = {});
+
+/// The argv of one worker process of `o` (executor processes).
+std::vector<std::string> worker_command(const app::ServerOptions& o, const std::vector<std::string>& prefix);
 
 }  // namespace flutterlab::cli

@@ -20,17 +20,16 @@ int worker_command(const Args& args) {
     }
   app::block_stop_signals();
   try {
-    std::filesystem::path data = "var";
-    int workers = 1;
+    app::WorkOptions o;
     for (std::size_t i = 0; i < args.size(); ++i) {
       if (args[i] == "--data" && i + 1 < args.size())
-        data = args[++i];
+        o.data_dir = args[++i];
       else if (args[i] == "--workers" && i + 1 < args.size())
-        workers = std::max(1, std::stoi(args[++i]));
+        o.workers = std::max(1, std::stoi(args[++i]));
       else
         throw InvalidInput("argv", "usage: flutterlab worker [--data DIR] [--workers N]; got " + args[i]);
     }
-    return app::work(data, workers, app::engine_runner());
+    return app::work(o, app::engine_runner());
   } catch (const InvalidInput& e) {
     std::cerr << server::input_error_json(e, 400).dump() << "\n";
     return 2;

@@ -26,10 +26,12 @@ const std::string& process_owner_id() {
   static const std::string id = [] {
     std::random_device rd;
     const unsigned long long nonce = (static_cast<unsigned long long>(rd()) << 32) ^ rd();
-    return host_name() + ":" + std::to_string(::getpid()) + ":" + std::to_string(nonce);
+    return process_owner_prefix(::getpid()) + std::to_string(nonce);
   }();
   return id;
 }
+
+std::string process_owner_prefix(long pid) { return host_name() + ":" + std::to_string(pid) + ":"; }
 
 bool owner_is_alive(const std::string& owner) {
   if (owner == process_owner_id()) return true;

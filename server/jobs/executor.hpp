@@ -59,6 +59,8 @@ class Executor {
 
 /// "host:pid:nonce", unique to this process.
 const std::string& process_owner_id();
+/// "host:pid:", how every owner id of the process `pid` of this host begins.
+std::string process_owner_prefix(long pid);
 /// False when `owner` is a process of this host that no longer exists (or an earlier process with
 /// the same pid); true when it may be alive (then only its lease expiring frees its jobs).
 bool owner_is_alive(const std::string& owner);

@@ -19,8 +19,10 @@ using store::JobError;
 using store::JobId;
 using store::JobRecord;
 
-LocalPoolExecutor::LocalPoolExecutor(ExecutorContext context, int workers)
-    : ctx_(std::move(context)), n_workers_(workers < 1 ? 1 : workers) {}
+LocalPoolExecutor::LocalPoolExecutor(ExecutorContext context, int workers, int core_share)
+    : ctx_(std::move(context)),
+      n_workers_(workers < 1 ? 1 : workers),
+      core_share_(core_share < 1 ? n_workers_ : core_share) {}
 
 LocalPoolExecutor::~LocalPoolExecutor() { stop(); }
 
@@ -163,11 +165,11 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
       // The cores the other workers leave this job: its independent runs spread over them
       // (tasks), and its grid loops while they pay (automatic threads: an adaptive pool), or as
       // numerics.threads asks (threads_for_run). The result is the same for any count.
-      server::RowThreadPool rows(server::threads_for_run(c->numerics.threads, n_workers_),
+      server::RowThreadPool rows(server::threads_for_run(c->numerics.threads, core_share_),
                                  default_min_nodes_per_chunk, true,
                                  server::adaptive_rows(c->numerics.threads));
       control.parallel = &rows;
-      server::RowThreadPool tasks(server::tasks_for_run(c->numerics.threads, n_workers_), 1);
+      server::RowThreadPool tasks(server::tasks_for_run(c->numerics.threads, core_share_), 1);
       control.tasks = &tasks;
       auto last_write = std::chrono::steady_clock::now() - std::chrono::seconds(1);
       double shown = 0.0;  // the fraction a person saw: it only grows

@@ -17,7 +17,10 @@ namespace flutterlab::jobs {
 
 class LocalPoolExecutor final : public Executor {
  public:
-  LocalPoolExecutor(ExecutorContext context, int workers);
+  /// `core_share`: how many jobs share the machine's cores, for the threads a job takes
+  /// (threads_for_run, tasks_for_run); 0: `workers` (a worker process of a process pool is one of
+  /// several).
+  LocalPoolExecutor(ExecutorContext context, int workers, int core_share = 0);
   ~LocalPoolExecutor() override;
 
   void start() override;
@@ -42,6 +45,7 @@ class LocalPoolExecutor final : public Executor {
 
   ExecutorContext ctx_;
   int n_workers_;
+  int core_share_;
   std::vector<std::thread> threads_;
   std::thread housekeeping_;
   mutable std::mutex mutex_;

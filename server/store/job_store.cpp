@@ -364,6 +364,42 @@ int JobStore::recover(const std::function<bool(const std::string& owner)>& owner
       if (lease_until < now || !owner_alive(j.lease_owner.value_or(""))) stale.push_back(std::move(j));
     }
   }
+  settle_stale(stale, "");
+  tx.commit();
+  return static_cast<int>(stale.size());
+}
+
+int JobStore::recover_lost_owner(const std::string& owner_prefix, const std::string& how) {
+  std::lock_guard lock(db_.mutex());
+  WriteTransaction tx(db_);
+  std::vector<JobRecord> stale;
+  {
+    Statement s =
+        db_.prepare(std::string("SELECT ") + job_columns +
+                    " FROM jobs WHERE state = 'running' AND substr(lease_owner, 1, length(?1)) = ?1");
+    s.bind(1, owner_prefix);
+    while (s.step()) stale.push_back(read_job(s));
+  }
+  settle_stale(stale, how);
+  tx.commit();
+  return static_cast<int>(stale.size());
+}
+
+int JobStore::running_under(const std::vector<std::string>& owner_prefixes) {
+  std::lock_guard lock(db_.mutex());
+  int n = 0;
+  for (const std::string& prefix : owner_prefixes) {
+    Statement s = db_.prepare(
+        "SELECT count(*) FROM jobs WHERE state = 'running' AND substr(lease_owner, 1, length(?1)) = ?1");
+    s.bind(1, prefix);
+    s.step();
+    n += static_cast<int>(s.column_int(0));
+  }
+  return n;
+}
+
+void JobStore::settle_stale(const std::vector<JobRecord>& stale, const std::string& how) {
+  const double now = unix_now();
   for (const JobRecord& j : stale) {
     if (j.cancel_requested) {
       db_.prepare(
@@ -374,12 +410,16 @@ int JobStore::recover(const std::function<bool(const std::string& owner)>& owner
           .run();
       log_transition(j.id, JobState::canceled, "owner lost while canceling");
     } else if (j.attempts >= j.max_attempts) {
+      const std::string message =
+          how.empty() ? "server restarted during each of " + std::to_string(j.attempts) + " attempts"
+                      : "the worker process running it " + how + " (attempt " + std::to_string(j.attempts) +
+                            " of " + std::to_string(j.max_attempts) + ")";
       db_.prepare(
              "UPDATE jobs SET state = 'failed', finished_at = ?2, error_kind = 'system', error_message = ?3, "
              "error_field = '', lease_owner = NULL, lease_until = NULL WHERE id = ?1")
           .bind(1, j.id)
           .bind(2, now)
-          .bind(3, "server restarted during each of " + std::to_string(j.attempts) + " attempts")
+          .bind(3, message)
           .run();
       log_transition(j.id, JobState::failed, "attempts used up");
     } else {
@@ -389,11 +429,11 @@ int JobStore::recover(const std::function<bool(const std::string& owner)>& owner
              "tbar = NULL, iteration = NULL WHERE id = ?1")
           .bind(1, j.id)
           .run();
-      log_transition(j.id, JobState::queued, "requeued: owner " + j.lease_owner.value_or("?") + " gone");
+      log_transition(j.id, JobState::queued,
+                     how.empty() ? "requeued: owner " + j.lease_owner.value_or("?") + " gone"
+                                 : "requeued: its worker process " + how);
     }
   }
-  tx.commit();
-  return static_cast<int>(stale.size());
 }
 
 std::optional<std::string> JobStore::cached_result(const std::string& input_hash) {

@@ -140,6 +140,13 @@ class JobStore {
   /// Crash recovery: every running job whose owner is dead (`owner_alive` false) or whose lease
   /// expired goes back to queued, or to failed once its attempts are used up. Returns how many.
   int recover(const std::function<bool(const std::string& owner)>& owner_alive);
+  /// The same for the running jobs of owners that begin with `owner_prefix` (a worker process
+  /// that died, "host:pid:"), whatever their lease: `how` says what happened to the process
+  /// ("was killed by signal 11 (Segmentation fault)"), in the failure once the attempts are used up
+  /// and in the transition log. Returns how many.
+  int recover_lost_owner(const std::string& owner_prefix, const std::string& how);
+  /// How many jobs run under owners that begin with one of `owner_prefixes`.
+  int running_under(const std::vector<std::string>& owner_prefixes);
 
   /// The result file of an input hash, when it was computed before.
   std::optional<std::string> cached_result(const std::string& input_hash);
@@ -159,6 +166,8 @@ class JobStore {
  private:
   void log_transition(JobId id, JobState state, const std::string& note);
   std::optional<JobRecord> find_locked(JobId id);
+  /// Back to the queue, canceled or failed (recover); `how`: what happened to their worker process.
+  void settle_stale(const std::vector<JobRecord>& stale, const std::string& how);
   Database db_;
 };
 

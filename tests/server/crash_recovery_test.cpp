@@ -25,9 +25,14 @@ using nlohmann::json;
 
 using flutterlab::testing::ServerProcess;
 
-TEST(CrashRecovery, AfterKillNineEveryQueuedAndRunningJobFinishesExactlyOnce) {
+// With either executor: the worker threads of the server (local), or its worker processes (the
+// default), which the server's death reaches as a stop.
+class CrashRecovery : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CrashRecovery, AfterKillNineEveryQueuedAndRunningJobFinishesExactlyOnce) {
   const auto dir = flutterlab::testing::make_temp_dir("crash");
-  const std::vector<std::string> args = {"--port", "0", "--data", dir.string(), "--workers", "1", "--no-web"};
+  const std::vector<std::string> args = {"--port", "0",        "--data",     dir.string(), "--workers",
+                                         "1",      "--no-web", "--executor", GetParam()};
   std::vector<long long> ids;
   // 1. Six jobs of 31 steps x 20 ms on one worker; kill -9 while the first runs, the rest queued.
   {
@@ -71,14 +76,20 @@ TEST(CrashRecovery, AfterKillNineEveryQueuedAndRunningJobFinishesExactlyOnce) {
     const json result = json::parse(flutterlab::jobs::read_file(dir / *j->result_path));
     EXPECT_EQ(result["history"]["tbar"].size(), 31u);
   }
-  EXPECT_EQ(store.find(ids[0])->attempts, 2);  // killed once while running
-  EXPECT_EQ(store.find(ids[2])->attempts, 2);
+  // Killed once while running: a worker thread dies with the server, its attempt used up; a worker
+  // process is stopped by the server's death and hands the job back without using one.
+  const int interrupted = GetParam() == "local" ? 2 : 1;
+  EXPECT_EQ(store.find(ids[0])->attempts, interrupted);
+  EXPECT_EQ(store.find(ids[2])->attempts, interrupted);
   EXPECT_EQ(store.find(ids[5])->attempts, 1);
   EXPECT_GE(store.transitions_into(ids[0], JobState::queued), 2);  // submitted, then requeued
-  std::filesystem::remove_all(dir);
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
 }
 
-TEST(CrashRecovery, TheRealBinaryServesAndStopsCleanlyOnSigterm) {
+INSTANTIATE_TEST_SUITE_P(Executors, CrashRecovery, ::testing::Values("local", "processes"));
+
+TEST(CrashRecoveryBinary, TheRealBinaryServesAndStopsCleanlyOnSigterm) {
   const auto dir = flutterlab::testing::make_temp_dir("binary");
   ServerProcess p(FLUTTERLAB_EXECUTABLE, {"serve", "--port", "0", "--data", dir.string(), "--no-web"});
   auto c = p.client();
@@ -86,6 +97,10 @@ TEST(CrashRecovery, TheRealBinaryServesAndStopsCleanlyOnSigterm) {
   ASSERT_TRUE(health);
   EXPECT_EQ(health->status, 200);
   EXPECT_EQ(body_json(health)["status"], "ok");
+  EXPECT_EQ(body_json(health)["executor"]["name"], "processes");  // the default
+  // A job runs in a worker process of the real binary (`flutterlab serve --worker-process ...`).
+  const long long id = body_json(post_json(c, "/v1/jobs", short_case(2.0, 1.5)))["id"];
+  EXPECT_EQ(wait_for_job(c, id, is_terminal_state, 30.0)["state"], "succeeded");
   EXPECT_EQ(p.terminate(), 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "flutterlab.sqlite3"));
   std::filesystem::remove_all(dir);

@@ -11,7 +11,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -20,6 +24,34 @@
 extern char** environ;
 
 namespace flutterlab::testing {
+
+/// The pids whose parent is `parent` and that have not exited (a server's worker processes).
+inline std::set<pid_t> children_of(pid_t parent) {
+  std::set<pid_t> pids;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    const std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const auto close = text.rfind(')');  // "pid (comm) state ppid ..."
+    if (close == std::string::npos) continue;
+    char state = 0;
+    long ppid = 0;
+    if (std::sscanf(text.c_str() + close + 1, " %c %ld", &state, &ppid) == 2 && ppid == parent &&
+        state != 'Z')
+      pids.insert(static_cast<pid_t>(std::stol(name)));
+  }
+  return pids;
+}
+
+/// True while `pid` exists and has not exited.
+inline bool process_exists(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  const std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const auto close = text.rfind(')');
+  return close != std::string::npos && text.size() > close + 2 && text[close + 2] != 'Z';
+}
 
 /// A server child process; reads the port from its first line on stdout.
 class ServerProcess {
@@ -65,10 +97,17 @@ class ServerProcess {
     c.set_read_timeout(10, 0);
     return c;
   }
+  /// SIGKILL, and then until its worker processes (which its death stops) have exited too, so
+  /// that nothing writes in its data folder any more (10 s at most).
   void kill_hard() {
+    const std::set<pid_t> workers = children_of(pid_);
     ::kill(pid_, SIGKILL);
     waitpid(pid_, nullptr, 0);
     pid_ = -1;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    for (pid_t w : workers)
+      while (process_exists(w) && std::chrono::steady_clock::now() < end)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   /// SIGTERM; returns the exit status (or -1 when it did not exit normally).
   int terminate() {

@@ -1,0 +1,199 @@
+#include "server/jobs/process_pool_executor.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <iostream>
+
+namespace flutterlab::jobs {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+/// fork + exec of `argv` with stdin and stdout on /dev/null (the server's stdout carries its
+/// listening line), stderr shared, `wake_fd` as descriptor 3 and no other (the listening socket
+/// stays the server's), and SIGTERM once the server is gone. Only async-signal-safe calls between
+/// fork and exec.
+long fork_worker(const std::vector<std::string>& argv, int wake_fd) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;  // the server (or -1)
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) ::_exit(0);  // the server died before prctl took effect
+  const int null = ::open("/dev/null", O_RDWR);
+  if (null >= 0) {
+    ::dup2(null, 0);
+    ::dup2(null, 1);
+  }
+  if (wake_fd == 3)
+    ::fcntl(3, F_SETFD, 0);
+  else
+    ::dup2(wake_fd, 3);
+  ::close_range(4, ~0U, 0);
+  ::execv(args[0], args.data());
+  ::_exit(127);
+}
+}  // namespace
+
+std::string describe_exit(int wait_status) {
+  if (WIFSIGNALED(wait_status)) {
+    const int sig = WTERMSIG(wait_status);
+    const char* name = ::strsignal(sig);
+    return "was killed by signal " + std::to_string(sig) + (name ? " (" + std::string(name) + ")" : "");
+  }
+  if (WIFEXITED(wait_status)) return "exited with status " + std::to_string(WEXITSTATUS(wait_status));
+  return "ended (wait status " + std::to_string(wait_status) + ")";
+}
+
+ProcessPoolExecutor::ProcessPoolExecutor(ExecutorContext context, int workers,
+                                         std::vector<std::string> worker_command)
+    : ctx_(std::move(context)), command_(std::move(worker_command)),
+      children_(static_cast<std::size_t>(std::max(1, workers))) {}
+
+ProcessPoolExecutor::~ProcessPoolExecutor() { stop(); }
+
+void ProcessPoolExecutor::start() {
+  std::lock_guard lock(mutex_);
+  if (started_) return;
+  started_ = true;
+  stopping_ = false;
+  // A byte down the wake pipe of a child that has just died must not end the server (EPIPE instead).
+  ::signal(SIGPIPE, SIG_IGN);
+  const int recovered = ctx_.store->recover(owner_is_alive);
+  if (recovered > 0) std::cerr << "flutterlab: requeued " << recovered << " job(s) of a previous run\n";
+  for (Child& c : children_) spawn(c);
+  monitor_ = std::thread([this] { monitor_loop(); });
+}
+
+void ProcessPoolExecutor::spawn(Child& c) {
+  int wake[2];
+  if (::pipe2(wake, O_CLOEXEC) != 0) {
+    std::cerr << "flutterlab: cannot start a worker process: " << std::strerror(errno) << "\n";
+    c.restart_at = Clock::now() + std::chrono::seconds(1);
+    return;
+  }
+  ::fcntl(wake[1], F_SETFL, O_NONBLOCK);  // a child that does not read never blocks the server
+  c.pid = fork_worker(command_, wake[0]);
+  ::close(wake[0]);
+  c.wake_fd = wake[1];
+  c.started = Clock::now();
+  if (c.pid < 0) {
+    std::cerr << "flutterlab: cannot start a worker process: " << std::strerror(errno) << "\n";
+    c.restart_at = Clock::now() + std::chrono::seconds(1);
+  }
+}
+
+void ProcessPoolExecutor::reap(Child& c, int wait_status) {
+  const std::string how = describe_exit(wait_status);
+  int recovered = 0;
+  try {
+    recovered = ctx_.store->recover_lost_owner(process_owner_prefix(c.pid), how);
+  } catch (const std::exception& e) {  // its lease runs out instead, and recover() takes the job
+    std::cerr << "flutterlab: worker process " << c.pid << ": its jobs not recovered: " << e.what() << "\n";
+  }
+  std::cerr << "flutterlab: worker process " << c.pid << " " << how << " (" << recovered
+            << " running job(s) recovered); starting another\n";
+  ctx_.events->notify();
+  // A child that ended without a job, soon after it started (a broken binary, an unreadable
+  // store), is not restarted in a tight loop: 0.25, 0.5, 1, ... 30 s after each such death. One
+  // that a job's fault ended is replaced at once.
+  const bool quick = recovered == 0 && Clock::now() - c.started < std::chrono::seconds(10);
+  c.quick_deaths = quick ? c.quick_deaths + 1 : 0;
+  const double delay = c.quick_deaths == 0 ? 0.0 : std::min(30.0, 0.25 * std::pow(2.0, c.quick_deaths - 1));
+  c.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(delay));
+  c.pid = -1;
+  close_wake(c);
+}
+
+void ProcessPoolExecutor::close_wake(Child& c) {
+  if (c.wake_fd >= 0) ::close(c.wake_fd);
+  c.wake_fd = -1;
+}
+
+void ProcessPoolExecutor::job_queued() {
+  std::lock_guard lock(mutex_);
+  for (const Child& c : children_)
+    if (c.wake_fd >= 0 && ::write(c.wake_fd, "q", 1) < 0) {
+      // full: the child has bytes to read already; gone: the monitor replaces it
+    }
+}
+
+void ProcessPoolExecutor::monitor_loop() {
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    for (Child& c : children_) {
+      if (c.pid > 0) {
+        int status = 0;
+        if (::waitpid(static_cast<pid_t>(c.pid), &status, WNOHANG) == c.pid) reap(c, status);
+      }
+      if (c.pid < 0 && Clock::now() >= c.restart_at) spawn(c);
+    }
+    wake_.wait_for(lock, std::chrono::milliseconds(100), [&] { return stopping_; });
+  }
+}
+
+void ProcessPoolExecutor::stop() {
+  std::lock_guard stop_lock(stop_mutex_);
+  {
+    std::lock_guard lock(mutex_);
+    if (!started_) return;
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  if (monitor_.joinable()) monitor_.join();
+  std::lock_guard lock(mutex_);
+  // SIGTERM: each child hands its running job back to the queue and exits; one that has not
+  // within 30 s is killed, and its job recovered as a lost one.
+  for (Child& c : children_)
+    if (c.pid > 0) ::kill(static_cast<pid_t>(c.pid), SIGTERM);
+  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  for (Child& c : children_) {
+    while (c.pid > 0) {
+      int status = 0;
+      const pid_t r = ::waitpid(static_cast<pid_t>(c.pid), &status, WNOHANG);
+      if (r == c.pid || r < 0) {
+        if (r == c.pid && !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) try {
+            ctx_.store->recover_lost_owner(process_owner_prefix(c.pid), describe_exit(status) + " at a stop");
+          } catch (const std::exception&) {  // recovered at the next start
+          }
+        c.pid = -1;
+        close_wake(c);
+        break;
+      }
+      if (Clock::now() > deadline) ::kill(static_cast<pid_t>(c.pid), SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  started_ = false;
+}
+
+ExecutorStatus ProcessPoolExecutor::status() const {
+  std::vector<std::string> prefixes;
+  for (long pid : worker_pids()) prefixes.push_back(process_owner_prefix(pid));
+  int busy = 0;
+  try {
+    busy = ctx_.store->running_under(prefixes);
+  } catch (const std::exception&) {
+  }
+  return {"processes", static_cast<int>(children_.size()), busy};
+}
+
+std::vector<long> ProcessPoolExecutor::worker_pids() const {
+  std::lock_guard lock(mutex_);
+  std::vector<long> pids;
+  for (const Child& c : children_)
+    if (c.pid > 0) pids.push_back(c.pid);
+  return pids;
+}
+
+}  // namespace flutterlab::jobs

@@ -1,0 +1,172 @@
+// `serve --executor processes`: jobs run in worker processes of the server's own, so a fault that
+// ends a process (a crash, an abort, SIGKILL as from the out-of-memory killer, an exit) ends only
+// that worker. Every class of fault, carried out by the fake engine (FLUTTERLAB_FAKE_FAULTS): the
+// job goes back to the queue, fails with kind system naming the fault once its attempts are used
+// up, and the other jobs and the server go on, with a new worker in place of the lost one. A worker
+// killed under a job hands it to another, which finishes it; cancel reaches a worker process; a
+// stopped or killed server leaves no worker behind.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "server/store/job_store.hpp"
+#include "tests/server/server_fixture.hpp"
+#include "tests/server/server_process.hpp"
+
+using flutterlab::testing::body_json;
+using flutterlab::testing::children_of;
+using flutterlab::testing::is_terminal_state;
+using flutterlab::testing::post_json;
+using flutterlab::testing::ServerProcess;
+using flutterlab::testing::short_case;
+using flutterlab::testing::wait_for_job;
+using nlohmann::json;
+
+namespace {
+
+bool alive(pid_t pid) { return flutterlab::testing::process_exists(pid); }
+
+/// Waits up to `seconds` for `done()`.
+template <class Pred>
+bool eventually(Pred done, double seconds = 10.0) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1000));
+  while (std::chrono::steady_clock::now() < end) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return done();
+}
+
+/// A test server with two worker processes on a fresh data folder; `faults` as FLUTTERLAB_FAKE_FAULTS.
+struct ProcessServer {
+  explicit ProcessServer(const std::string& faults = "", const std::string& step_ms = "20")
+      : dir(flutterlab::testing::make_temp_dir("processes")) {
+    ::setenv("FLUTTERLAB_FAKE_FAULTS", faults.c_str(), 1);
+    server = std::make_unique<ServerProcess>(
+        FLUTTERLAB_TEST_SERVER,
+        std::vector<std::string>{"--port", "0", "--data", dir.string(), "--workers", "2", "--no-web", "--executor",
+                                 "processes"},
+        step_ms);
+    ::unsetenv("FLUTTERLAB_FAKE_FAULTS");
+  }
+  ~ProcessServer() {
+    server.reset();  // kill_hard: the server, then until its workers have exited
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+  long long submit(double alpha_deg, double tbar_end = 1.0) {
+    auto c = server->client();
+    return body_json(post_json(c, "/v1/jobs", short_case(tbar_end, alpha_deg)))["id"];
+  }
+  json job(long long id) {
+    auto c = server->client();
+    return body_json(c.Get(("/v1/jobs/" + std::to_string(id)).c_str()));
+  }
+  /// The pid of the worker process that holds job `id` (its lease owner "host:pid:nonce"), or 0.
+  pid_t worker_of(long long id) {
+    flutterlab::store::JobStore store(dir / "flutterlab.sqlite3");
+    const auto j = store.find(id);
+    if (!j || !j->lease_owner) return 0;
+    const std::string& o = *j->lease_owner;
+    const auto a = o.find(':'), b = o.find(':', a + 1);
+    return static_cast<pid_t>(std::stol(o.substr(a + 1, b - a - 1)));
+  }
+  std::filesystem::path dir;
+  std::unique_ptr<ServerProcess> server;
+};
+
+}  // namespace
+
+TEST(ProcessPool, AJobWhoseFaultEndsItsWorkerFailsNamingItAndTheRestGoOn) {
+  const std::vector<std::pair<std::string, std::string>> faults = {
+      {"segv", "signal 11 (Segmentation fault)"},
+      {"abort", "signal 6 (Aborted)"},
+      {"kill", "signal 9 (Killed)"},
+      {"exit", "exited with status 3"},
+  };
+  ProcessServer s("13:segv,14:abort,15:kill,16:exit");
+  ASSERT_EQ(children_of(s.server->pid()).size(), 2u);
+  std::vector<long long> poisoned, healthy;
+  for (int k = 0; k < 4; ++k) {
+    poisoned.push_back(s.submit(13.0 + k));
+    healthy.push_back(s.submit(1.0 + 0.1 * k));
+  }
+  for (int k = 0; k < 4; ++k) {
+    SCOPED_TRACE(faults[k].first);
+    auto c = s.server->client();
+    const json j = wait_for_job(c, poisoned[k], is_terminal_state, 60.0);
+    ASSERT_EQ(j["state"], "failed") << j.dump();
+    EXPECT_EQ(j["error"]["kind"], "system");
+    const std::string message = j["error"]["message"];
+    EXPECT_NE(message.find(faults[k].second), std::string::npos) << message;
+    EXPECT_NE(message.find("attempt 3 of 3"), std::string::npos) << message;
+    EXPECT_EQ(j["attempts"], 3);
+  }
+  for (long long id : healthy) {
+    auto c = s.server->client();
+    EXPECT_EQ(wait_for_job(c, id, is_terminal_state, 30.0)["state"], "succeeded") << id;
+  }
+  // The server answers, and two workers run again in place of the twelve that were lost.
+  auto c = s.server->client();
+  const json health = body_json(c.Get("/v1/health"));
+  EXPECT_EQ(health["status"], "ok");
+  EXPECT_EQ(health["executor"]["name"], "processes");
+  EXPECT_TRUE(eventually([&] { return children_of(s.server->pid()).size() == 2; }));
+  EXPECT_TRUE(s.server->alive());
+}
+
+TEST(ProcessPool, AWorkerKilledUnderAJobHandsItToAnotherThatFinishesIt) {
+  ProcessServer s;
+  const long long id = s.submit(1.0, 4.0);  // 40 steps of 20 ms
+  auto c = s.server->client();
+  ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.1; })["state"], "running");
+  const pid_t first = s.worker_of(id);
+  ASSERT_GT(first, 0);
+  ASSERT_EQ(::kill(first, SIGKILL), 0);
+  const json done = wait_for_job(c, id, is_terminal_state, 30.0);
+  EXPECT_EQ(done["state"], "succeeded") << done.dump();
+  EXPECT_EQ(done["attempts"], 2);
+  flutterlab::store::JobStore store(s.dir / "flutterlab.sqlite3");
+  EXPECT_EQ(store.transitions_into(id, flutterlab::store::JobState::succeeded), 1);
+  EXPECT_FALSE(children_of(s.server->pid()).count(first));
+}
+
+TEST(ProcessPool, ACancelReachesTheWorkerProcess) {
+  ProcessServer s;
+  const long long id = s.submit(1.0, 20.0);  // 200 steps of 20 ms
+  auto c = s.server->client();
+  ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.05; })["state"], "running");
+  const auto r = c.Post(("/v1/jobs/" + std::to_string(id) + "/cancel").c_str(), "", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 202);
+  const json j = wait_for_job(c, id, is_terminal_state, 10.0);
+  EXPECT_EQ(j["state"], "canceled");
+  EXPECT_LT(j["progress"]["fraction"].get<double>(), 0.9);  // stopped, not run to its end
+}
+
+TEST(ProcessPool, AStoppedOrKilledServerLeavesNoWorkerAndItsJobQueued) {
+  for (const bool hard : {false, true}) {
+    SCOPED_TRACE(hard ? "SIGKILL" : "SIGTERM");
+    ProcessServer s;
+    const long long id = s.submit(1.0, 20.0);
+    auto c = s.server->client();
+    ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.05; })["state"],
+              "running");
+    const std::set<pid_t> workers = children_of(s.server->pid());
+    ASSERT_EQ(workers.size(), 2u);
+    if (hard)
+      s.server->kill_hard();
+    else
+      EXPECT_EQ(s.server->terminate(), 0);
+    for (pid_t w : workers) EXPECT_TRUE(eventually([&] { return !alive(w); })) << w;
+    flutterlab::store::JobStore store(s.dir / "flutterlab.sqlite3");
+    EXPECT_TRUE(eventually([&] { return store.find(id)->state == flutterlab::store::JobState::queued; }));
+    EXPECT_EQ(store.find(id)->attempts, 0);  // handed back, no attempt used up
+  }
+}
