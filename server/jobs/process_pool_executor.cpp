@@ -57,7 +57,8 @@ std::string describe_exit(int wait_status) {
 
 ProcessPoolExecutor::ProcessPoolExecutor(ExecutorContext context, int workers,
                                          std::vector<std::string> worker_command)
-    : ctx_(std::move(context)), command_(std::move(worker_command)),
+    : ctx_(std::move(context)),
+      command_(std::move(worker_command)),
       children_(static_cast<std::size_t>(std::max(1, workers))) {}
 
 ProcessPoolExecutor::~ProcessPoolExecutor() { stop(); }
@@ -110,7 +111,8 @@ void ProcessPoolExecutor::reap(Child& c, int wait_status) {
   const bool quick = recovered == 0 && Clock::now() - c.started < std::chrono::seconds(10);
   c.quick_deaths = quick ? c.quick_deaths + 1 : 0;
   const double delay = c.quick_deaths == 0 ? 0.0 : std::min(30.0, 0.25 * std::pow(2.0, c.quick_deaths - 1));
-  c.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(delay));
+  c.restart_at =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(delay));
   c.pid = -1;
   close_wake(c);
 }

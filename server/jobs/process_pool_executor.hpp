@@ -29,7 +29,7 @@ class ProcessPoolExecutor final : public Executor {
 
   void start() override;
   void stop() override;
-  void job_queued() override;  // a byte down each child's wake pipe
+  void job_queued() override;                    // a byte down each child's wake pipe
   void cancel_running(store::JobId) override {}  // the children read the request from the store
   ExecutorStatus status() const override;
 

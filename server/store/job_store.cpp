@@ -204,7 +204,7 @@ std::optional<Claim> JobStore::claim_next(const std::string& owner, double lease
 bool JobStore::record_progress(JobId id, const std::string& owner, const ProgressUpdate& p,
                                double lease_seconds, bool& cancel_requested) {
   std::lock_guard lock(db_.mutex());
-  WriteTransaction tx(db_);
+  WriteTransaction tx(db_, Durability::advisory);  // written again within 0.1-2 s
   Statement s = db_.prepare(
       "UPDATE jobs SET progress = ?3, stage = ?4, tbar = ?5, iteration = ?6, lease_until = ?7 "
       "WHERE id = ?1 AND lease_owner = ?2 AND state = 'running' RETURNING cancel_requested");
@@ -219,7 +219,7 @@ bool JobStore::record_progress(JobId id, const std::string& owner, const Progres
 
 std::vector<JobId> JobStore::renew_leases(const std::string& owner, double lease_seconds) {
   std::lock_guard lock(db_.mutex());
-  WriteTransaction tx(db_);
+  WriteTransaction tx(db_, Durability::advisory);
   Statement s = db_.prepare(
       "UPDATE jobs SET lease_until = ?2 WHERE lease_owner = ?1 AND state = 'running' "
       "RETURNING id, cancel_requested");
@@ -234,7 +234,7 @@ std::vector<JobId> JobStore::renew_leases(const std::string& owner, double lease
 std::vector<JobId> JobStore::renew_leases(const std::string& owner, double lease_seconds,
                                           const std::vector<JobId>& ids) {
   std::lock_guard lock(db_.mutex());
-  WriteTransaction tx(db_);
+  WriteTransaction tx(db_, Durability::advisory);
   std::vector<JobId> cancel;
   for (JobId id : ids) {
     Statement s = db_.prepare(

@@ -73,7 +73,7 @@ Database::Database(const std::string& path, CreateNew) {
 
 void Database::configure() {
   exec("PRAGMA journal_mode=WAL");
-  exec("PRAGMA synchronous=NORMAL");
+  exec("PRAGMA synchronous=FULL");  // WriteTransaction, Durability
   exec("PRAGMA foreign_keys=ON");
   exec("PRAGMA journal_size_limit=67108864");
 }
@@ -187,18 +187,35 @@ std::optional<std::int64_t> Statement::column_optional_int(int column) const {
   return column_int(column);
 }
 
-WriteTransaction::WriteTransaction(Database& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
+WriteTransaction::WriteTransaction(Database& db, Durability durability) : db_(db), durability_(durability) {
+  if (durability_ == Durability::advisory) db_.exec("PRAGMA synchronous=NORMAL");
+  try {
+    db_.exec("BEGIN IMMEDIATE");
+  } catch (...) {
+    restore_full_sync();
+    throw;
+  }
+}
 WriteTransaction::~WriteTransaction() {
   if (!done_) {
     try {
       db_.exec("ROLLBACK");
     } catch (...) {  // nothing more to do: the connection rolls back on close
     }
+    restore_full_sync();
   }
 }
 void WriteTransaction::commit() {
   db_.exec("COMMIT");
   done_ = true;
+  restore_full_sync();
+}
+void WriteTransaction::restore_full_sync() {
+  if (durability_ != Durability::advisory) return;
+  try {
+    db_.exec("PRAGMA synchronous=FULL");
+  } catch (...) {  // tried again by the next advisory transaction's end; reads are unaffected
+  }
 }
 
 }  // namespace flutterlab::store

@@ -97,16 +97,25 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
+/// How a transaction's commit is kept. `full` (the default, the connection's synchronous FULL):
+/// the WAL is synced at the commit, so an accepted job, a job's end or a recorded result survives
+/// a power loss too, not only a crash of the process. `advisory`, for what is written again within
+/// seconds (progress, lease renewals): no sync of its own (synchronous NORMAL for that commit; a
+/// power loss may take it back, and the next full commit syncs it with its own).
+enum class Durability { full, advisory };
+
 /// BEGIN IMMEDIATE ... COMMIT (rollback unless committed). Every transaction that may write takes
 /// the write lock up front, so the busy timeout applies.
 class WriteTransaction {
  public:
-  explicit WriteTransaction(Database& db);
+  explicit WriteTransaction(Database& db, Durability durability = Durability::full);
   ~WriteTransaction();
   void commit();
 
  private:
+  void restore_full_sync();
   Database& db_;
+  Durability durability_;
   bool done_ = false;
 };
 

@@ -95,3 +95,32 @@ TEST(JobStore, ACompletedResultIsCachedByInputHashAndQueueLimitHolds) {
   EXPECT_EQ(s.insert(limited).outcome, InsertOutcome::queue_full);
   std::filesystem::remove_all(dir);
 }
+
+// An accepted job, a job's end and a recorded result must survive a power loss, not only a crash:
+// the connection syncs the WAL at every commit (synchronous FULL, 2), and the advisory writes
+// (progress, lease renewals) that skip the sync give it back when they end, whether they wrote
+// or not.
+TEST(JobStore, CommitsAreSyncedAndAdvisoryWritesGiveTheSyncBack) {
+  const auto dir = flutterlab::testing::make_temp_dir("store");
+  JobStore s(dir / "db.sqlite3");
+  const auto synchronous = [&] {
+    Statement q = s.database().prepare("PRAGMA synchronous");
+    EXPECT_TRUE(q.step());
+    return q.column_int(0);
+  };
+  EXPECT_EQ(synchronous(), 2);
+  const JobId id = s.insert(job_with("h1")).job->id;
+  ASSERT_TRUE(s.claim_next("me", 30));
+  EXPECT_EQ(synchronous(), 2);
+  bool cancel = false;
+  EXPECT_TRUE(s.record_progress(id, "me", {0.5, "half", std::nullopt, std::nullopt}, 30, cancel));
+  EXPECT_EQ(synchronous(), 2);
+  EXPECT_FALSE(s.record_progress(id, "not me", {0.6, "x", std::nullopt, std::nullopt}, 30, cancel));
+  EXPECT_EQ(synchronous(), 2);
+  s.renew_leases("me", 30);
+  s.renew_leases("me", 30, {id});
+  EXPECT_EQ(synchronous(), 2);
+  EXPECT_TRUE(s.complete_succeeded(id, "me", "results/h1.json", false, "v", std::string("00")));
+  EXPECT_EQ(synchronous(), 2);
+  std::filesystem::remove_all(dir);
+}

@@ -35,7 +35,8 @@ bool alive(pid_t pid) { return flutterlab::testing::process_exists(pid); }
 /// Waits up to `seconds` for `done()`.
 template <class Pred>
 bool eventually(Pred done, double seconds = 10.0) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1000));
+  const auto end =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1000));
   while (std::chrono::steady_clock::now() < end) {
     if (done()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -50,8 +51,8 @@ struct ProcessServer {
     ::setenv("FLUTTERLAB_FAKE_FAULTS", faults.c_str(), 1);
     server = std::make_unique<ServerProcess>(
         FLUTTERLAB_TEST_SERVER,
-        std::vector<std::string>{"--port", "0", "--data", dir.string(), "--workers", "2", "--no-web", "--executor",
-                                 "processes"},
+        std::vector<std::string>{"--port", "0", "--data", dir.string(), "--workers", "2", "--no-web",
+                                 "--executor", "processes"},
         step_ms);
     ::unsetenv("FLUTTERLAB_FAKE_FAULTS");
   }
@@ -125,7 +126,8 @@ TEST(ProcessPool, AWorkerKilledUnderAJobHandsItToAnotherThatFinishesIt) {
   ProcessServer s;
   const long long id = s.submit(1.0, 4.0);  // 40 steps of 20 ms
   auto c = s.server->client();
-  ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.1; })["state"], "running");
+  ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.1; })["state"],
+            "running");
   const pid_t first = s.worker_of(id);
   ASSERT_GT(first, 0);
   ASSERT_EQ(::kill(first, SIGKILL), 0);
@@ -141,7 +143,8 @@ TEST(ProcessPool, ACancelReachesTheWorkerProcess) {
   ProcessServer s;
   const long long id = s.submit(1.0, 20.0);  // 200 steps of 20 ms
   auto c = s.server->client();
-  ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.05; })["state"], "running");
+  ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.05; })["state"],
+            "running");
   const auto r = c.Post(("/v1/jobs/" + std::to_string(id) + "/cancel").c_str(), "", "application/json");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 202);
