@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 
 namespace flutterlab::jobs {
@@ -19,9 +20,13 @@ using Clock = std::chrono::steady_clock;
 
 /// fork + exec of `argv` with stdin and stdout on /dev/null (the server's stdout carries its
 /// listening line), stderr shared, `wake_fd` as descriptor 3 and no other (the listening socket
-/// stays the server's), and SIGTERM once the server is gone. Only async-signal-safe calls between
+/// stays the server's), an out-of-memory score 500 above the server's, and SIGTERM once the server
+/// is gone. Only async-signal-safe calls between
 /// fork and exec.
 long fork_worker(const std::vector<std::string>& argv, int wake_fd) {
+  int own_score = 0;
+  std::ifstream("/proc/self/oom_score_adj") >> own_score;
+  const std::string score = std::to_string(std::min(1000, own_score + 500));
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -30,6 +35,13 @@ long fork_worker(const std::vector<std::string>& argv, int wake_fd) {
   if (pid != 0) return pid;  // the server (or -1)
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (::getppid() != parent) ::_exit(0);  // the server died before prctl took effect
+  // Out of memory, the kernel is to end a worker (its job then fails naming SIGKILL), not the server.
+  const int oom = ::open("/proc/self/oom_score_adj", O_WRONLY);
+  if (oom >= 0) {
+    if (::write(oom, score.data(), score.size()) < 0) {
+    }
+    ::close(oom);
+  }
   const int null = ::open("/dev/null", O_RDWR);
   if (null >= 0) {
     ::dup2(null, 0);

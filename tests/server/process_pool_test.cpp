@@ -122,6 +122,22 @@ TEST(ProcessPool, AJobWhoseFaultEndsItsWorkerFailsNamingItAndTheRestGoOn) {
   EXPECT_TRUE(s.server->alive());
 }
 
+// Out of memory, the kernel ends the process with the highest score: a worker, not the server.
+TEST(ProcessPool, WorkersAreTheKernelsFirstChoiceOutOfMemory) {
+  ProcessServer s;
+  const auto score = [](pid_t pid) {
+    std::ifstream f("/proc/" + std::to_string(pid) + "/oom_score_adj");
+    int v = -1000;
+    f >> v;
+    return v;
+  };
+  const std::set<pid_t> workers = children_of(s.server->pid());
+  ASSERT_EQ(workers.size(), 2u);
+  for (pid_t w : workers)  // set between fork and exec: wait for the child to get there
+    EXPECT_TRUE(eventually([&] { return score(w) >= score(s.server->pid()) + 500; }))
+        << w << ": " << score(w);
+}
+
 TEST(ProcessPool, AWorkerKilledUnderAJobHandsItToAnotherThatFinishesIt) {
   ProcessServer s;
   const long long id = s.submit(1.0, 4.0);  // 40 steps of 20 ms
