@@ -52,7 +52,9 @@ long fork_worker(const std::vector<std::string>& argv, int wake_fd) {
   else
     ::dup2(wake_fd, 3);
   ::close_range(4, ~0U, 0);
-  ::execv(args[0], args.data());
+  // This process's own binary, as it was loaded: the same engine version as the server's cache
+  // keys even when the file was replaced (an upgrade) since the server started.
+  ::execv("/proc/self/exe", args.data());
   ::_exit(127);
 }
 }  // namespace

@@ -23,7 +23,8 @@ namespace flutterlab::jobs {
 
 class ProcessPoolExecutor final : public Executor {
  public:
-  /// `worker_command`: the argv that starts one worker process on the store's data folder.
+  /// `worker_command`: the argv that starts one worker process on the store's data folder; the
+  /// program is always the server's own binary (/proc/self/exe), argv[0] only its name.
   ProcessPoolExecutor(ExecutorContext context, int workers, std::vector<std::string> worker_command);
   ~ProcessPoolExecutor() override;
 

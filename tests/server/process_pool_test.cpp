@@ -46,14 +46,12 @@ bool eventually(Pred done, double seconds = 10.0) {
 
 /// A test server with two worker processes on a fresh data folder; `faults` as FLUTTERLAB_FAKE_FAULTS.
 struct ProcessServer {
-  explicit ProcessServer(const std::string& faults = "", const std::string& step_ms = "20")
+  explicit ProcessServer(const std::string& faults = "", const std::string& binary = FLUTTERLAB_TEST_SERVER)
       : dir(flutterlab::testing::make_temp_dir("processes")) {
     ::setenv("FLUTTERLAB_FAKE_FAULTS", faults.c_str(), 1);
     server = std::make_unique<ServerProcess>(
-        FLUTTERLAB_TEST_SERVER,
-        std::vector<std::string>{"--port", "0", "--data", dir.string(), "--workers", "2", "--no-web",
-                                 "--executor", "processes"},
-        step_ms);
+        binary, std::vector<std::string>{"--port", "0", "--data", dir.string(), "--workers", "2", "--no-web",
+                                         "--executor", "processes"});
     ::unsetenv("FLUTTERLAB_FAKE_FAULTS");
   }
   ~ProcessServer() {
@@ -188,4 +186,25 @@ TEST(ProcessPool, AStoppedOrKilledServerLeavesNoWorkerAndItsJobQueued) {
     EXPECT_TRUE(eventually([&] { return store.find(id)->state == flutterlab::store::JobState::queued; }));
     EXPECT_EQ(store.find(id)->attempts, 0);  // handed back, no attempt used up
   }
+}
+
+// The server's binary replaced or removed while it runs (an upgrade): a worker started after that
+// still runs the server's own program, so its engine version matches the server's cache keys.
+TEST(ProcessPool, AWorkerStartedAfterTheBinaryWasRemovedRunsTheServersOwn) {
+  const auto bin_dir = flutterlab::testing::make_temp_dir("binary");
+  const std::filesystem::path copy = bin_dir / "flutterlab_test_server";
+  std::filesystem::copy_file(FLUTTERLAB_TEST_SERVER, copy);
+  std::filesystem::permissions(copy, std::filesystem::perms::owner_all);
+  ProcessServer s("", copy.string());
+  std::filesystem::remove_all(bin_dir);
+  const std::set<pid_t> before = children_of(s.server->pid());
+  ASSERT_EQ(before.size(), 2u);
+  for (pid_t w : before) ::kill(w, SIGKILL);
+  EXPECT_TRUE(eventually([&] {
+    const std::set<pid_t> now = children_of(s.server->pid());
+    return now.size() == 2 && *now.begin() != *before.begin() && *now.rbegin() != *before.rbegin();
+  }));
+  const long long id = s.submit(1.0);
+  auto c = s.server->client();
+  EXPECT_EQ(wait_for_job(c, id, is_terminal_state, 20.0)["state"], "succeeded");
 }
