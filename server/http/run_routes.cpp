@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 
-#include "engine/case/case_fields.hpp"
 #include "engine/core/errors.hpp"
 #include "server/http/guarded_server.hpp"
 #include "server/http/problem.hpp"
@@ -15,7 +14,6 @@
 
 namespace flutterlab::http {
 using nlohmann::json;
-using simulation::CaseKind;
 
 namespace {
 struct SyncSlot {
@@ -30,18 +28,7 @@ void register_run_routes(GuardedServer& server, RouteContext& ctx) {
     if (!parse_json_body(req, res, doc)) return;
     const simulation::ValidatedCase c = server::case_from_json(doc);
     const jobs::ServiceLimits& limits = ctx.service->limits();
-    jobs::check_limits(c, limits);
-    if (c->flow.aero_model != simulation::AeroModel::theodorsen)
-      throw InvalidInput(
-          "flow.aero_model",
-          "synchronous runs take aero_model 'theodorsen'; submit Euler cases to POST /v1/jobs");
-    if (c->kind != CaseKind::response && c->kind != CaseKind::flutter && c->kind != CaseKind::closed_loop)
-      throw InvalidInput("kind", "synchronous runs take kind response, flutter or closed_loop; submit '" +
-                                     std::string(simulation::to_string(c->kind)) + "' to POST /v1/jobs");
-    if (c->timeline.tbar_end > limits.max_sync_tbar_end)
-      throw InvalidInput("timeline.tbar_end", "synchronous runs simulate at most " +
-                                                  std::to_string(static_cast<int>(limits.max_sync_tbar_end)) +
-                                                  " tbar; submit longer runs to POST /v1/jobs");
+    jobs::check_sync_run(c, limits);
     if (ctx.sync_runs.fetch_add(1) >= ctx.options->max_sync_runs) {
       ctx.sync_runs.fetch_sub(1);
       res.set_header("Retry-After", "1");

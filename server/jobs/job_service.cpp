@@ -72,6 +72,21 @@ void check_limits(const simulation::ValidatedCase& validated, const ServiceLimit
   if (!errors.empty()) throw InvalidInput(std::move(errors));
 }
 
+void check_sync_run(const simulation::ValidatedCase& c, const ServiceLimits& limits) {
+  check_limits(c, limits);
+  if (c->flow.aero_model != simulation::AeroModel::theodorsen)
+    throw InvalidInput("flow.aero_model",
+                       "synchronous runs take aero_model 'theodorsen'; submit Euler cases to POST /v1/jobs");
+  using simulation::CaseKind;
+  if (c->kind != CaseKind::response && c->kind != CaseKind::flutter && c->kind != CaseKind::closed_loop)
+    throw InvalidInput("kind", "synchronous runs take kind response, flutter or closed_loop; submit '" +
+                                   std::string(simulation::to_string(c->kind)) + "' to POST /v1/jobs");
+  if (c->timeline.tbar_end > limits.max_sync_tbar_end)
+    throw InvalidInput("timeline.tbar_end", "synchronous runs simulate at most " +
+                                                std::to_string(static_cast<int>(limits.max_sync_tbar_end)) +
+                                                " tbar; submit longer runs to POST /v1/jobs");
+}
+
 JobService::JobService(store::JobStore& store, Executor& executor, JobEvents& events,
                        std::filesystem::path data_dir, ServiceLimits limits)
     : store_(store), executor_(executor), events_(events), data_dir_(std::move(data_dir)), limits_(limits) {}

@@ -36,6 +36,11 @@ struct ServiceLimits {
 /// its result's history (naming output.history_stride and the stride that fits).
 void check_limits(const simulation::ValidatedCase& c, const ServiceLimits& limits);
 
+/// check_limits, and what a synchronous run (POST /v1/run) takes besides: aero_model theodorsen,
+/// kind response, flutter or closed_loop, timeline.tbar_end up to limits.max_sync_tbar_end. Throws
+/// InvalidInput naming the field.
+void check_sync_run(const simulation::ValidatedCase& c, const ServiceLimits& limits);
+
 struct Submission {
   store::InsertOutcome outcome;
   std::optional<store::JobRecord> job;

@@ -1,5 +1,5 @@
-# Fuzz targets (tests/fuzz/README.md): the case-document reader, the scaling request reader and the
-# HTTP request path. Each target is one LLVMFuzzerTestOneInput in fuzz_<name>.cpp.
+# Fuzz targets (tests/fuzz/README.md): the case-document reader, the synchronous runs (the engine
+# on the Theodorsen cases POST /v1/run takes), the scaling request reader and the HTTP request path. Each target is one LLVMFuzzerTestOneInput in fuzz_<name>.cpp.
 #
 # FLUTTERLAB_FUZZ=OFF (the normal g++ build): each target is linked with replay_main.cpp into
 # fuzz_<name>_replay, a plain program that feeds the seed corpus and every committed crash input
@@ -10,8 +10,9 @@
 option(FLUTTERLAB_FUZZ "Build the libFuzzer targets with ASan and UBSan (clang; a separate build tree)" OFF)
 set(FLUTTERLAB_FUZZ_SECONDS 20 CACHE STRING "Budget of each fuzz.<target>.run test (seconds)")
 
-set(fuzz_targets case scaling http)
+set(fuzz_targets case run scaling http)
 set(fuzz_libs_case flutterlab_json)
+set(fuzz_libs_run flutterlab_jobs flutterlab_json)
 set(fuzz_libs_scaling flutterlab_json)
 set(fuzz_libs_http flutterlab_app flutterlab_json)
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
@@ -25,10 +26,11 @@ if(FLUTTERLAB_FUZZ)
   # server; the Debian libraries (httplib, sqlite) stay uninstrumented. Options are read at
   # generation time, so adding them here reaches targets defined earlier.
   # The engine's numerical folders are linked (the server's production runner and the Slurm
-  # executor refer to them) but no target runs them: jobs run the fake engine. Their Eigen code is
-  # most of the build time under UBSan at -O1 (damping.cpp: 67 s against 17 s), so they are built at
-  # -O0 with ASan and coverage only. What the targets run (engine/core, geometry, case, simulation,
-  # scaling, server) has all three sanitizers.
+  # executor refer to them); of the targets only `run` runs them (the Theodorsen model, the
+  # structure, the controller and the analyses). Their Eigen code is most of the build time under
+  # UBSan at -O1 (damping.cpp: 67 s against 17 s), so they are built at -O0 with ASan and coverage
+  # only: `run` finds memory errors, aborts and crashes there, not undefined behaviour. The rest
+  # (engine/core, geometry, case, simulation, runs, scaling, server) has all three sanitizers.
   foreach(folder mesh flow structure linear_aero control analysis)
     if(TARGET flutterlab_${folder})
       set_property(TARGET flutterlab_${folder} PROPERTY FLUTTERLAB_FUZZ_UNREACHED ON)

@@ -2,6 +2,8 @@
 // OUT_DIR/seeds/<target>/ and a libFuzzer dictionary to OUT_DIR/dict/<target>.dict, from what the
 // program itself knows, so the seeds follow the code:
 //   case:    each preset as {"preset": NAME} and as its canonical case document; overrides.
+//   run:     each preset of a kind POST /v1/run takes, as its canonical case with the Theodorsen
+//            model and a short simulated time (fuzz_run.cpp).
 //   scaling: each request of api_spec/examples/scaling_*.json, each scaling preset by name and as
 //            its full request, the first byte naming the operation (fuzz_scaling.cpp).
 //   http:    a request for every route, the JSON bodies above behind the body modes of
@@ -152,7 +154,7 @@ int main(int argc, char** argv) {
   }
   const fs::path source = argv[1];
   g_out = argv[2];
-  for (const char* t : {"case", "scaling", "http"}) {
+  for (const char* t : {"case", "run", "scaling", "http"}) {
     fs::remove_all(g_out / "seeds" / t);
     fs::create_directories(g_out / "seeds" / t);
   }
@@ -187,6 +189,19 @@ int main(int argc, char** argv) {
     seed("case", "overrides_nested", json{{"preset", p}, {"overrides", {{"flow", {{"mach", 0.7}}}}}}.dump());
   }
   write_dict("case", case_words);
+
+  // --- run -----------------------------------------------------------------------------------------
+  for (const simulation::Preset& p : simulation::presets()) {
+    using simulation::CaseKind;
+    if (p.value.kind != CaseKind::response && p.value.kind != CaseKind::flutter &&
+        p.value.kind != CaseKind::closed_loop)
+      continue;
+    simulation::Case c = p.value;
+    c.flow.aero_model = simulation::AeroModel::theodorsen;
+    c.timeline.tbar_end = std::min(c.timeline.tbar_end, 10.0);
+    seed("run", "theodorsen_" + p.name, server::case_to_json(c).dump());
+  }
+  write_dict("run", case_words);
 
   // --- scaling -------------------------------------------------------------------------------------
   std::set<std::string> scaling_words = json_words;
