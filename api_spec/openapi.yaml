@@ -1588,7 +1588,7 @@ components:
             type: integer
         executor:
           type: object
-          required: [ name, workers, busy ]
+          required: [ name, workers, busy, alive ]
           properties:
             name:
               type: string
@@ -1599,6 +1599,9 @@ components:
             busy:
               type: integer
               description: the jobs running now
+            alive:
+              type: integer
+              description: the workers able to take a job now; with executor processes, fewer than `workers` while a lost worker process is being replaced, and 0 when none can start (the server's stderr says why)
         connections:
           type: object
           description: open HTTP connections, those waiting for or reading a request, and open event streams

@@ -18,7 +18,8 @@ std::unique_ptr<jobs::Executor> make_executor(const ServerOptions& o, jobs::Exec
   ctx.storage_retry_seconds = o.storage_retry_seconds;
   if (o.executor == "slurm") return std::make_unique<jobs::SlurmExecutor>(std::move(ctx), o.slurm);
   if (o.executor == "processes")
-    return std::make_unique<jobs::ProcessPoolExecutor>(std::move(ctx), o.workers, o.worker_command);
+    return std::make_unique<jobs::ProcessPoolExecutor>(std::move(ctx), o.workers, o.worker_command,
+                                                       o.cancel_grace_seconds);
   return std::make_unique<jobs::LocalPoolExecutor>(std::move(ctx), o.workers);
 }
 

@@ -24,8 +24,10 @@ struct ServerOptions : http::HttpOptions {
   // local: the worker pool's threads; processes: worker processes of their own
   // (ProcessPoolExecutor); slurm: job arrays (issue 8)
   std::string executor = "local";
-  // With executor processes: the argv that starts one worker process (serve_main makes it).
+  // With executor processes: the argv that starts one worker process (serve_main makes it), and
+  // how long a worker may take to stop a canceled job before it is killed.
   std::vector<std::string> worker_command;
+  double cancel_grace_seconds = 10.0;
   server::SlurmOptions slurm;  // with executor slurm
   // A result the disk refuses is tried again for this long (jobs::ExecutorContext).
   double storage_retry_seconds = 600.0;

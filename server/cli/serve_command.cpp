@@ -57,6 +57,8 @@ app::ServerOptions parse_serve_options(const Args& args) {
       o.limits.max_queued = static_cast<std::size_t>(parse_int(a, value(), 1, 1000000));
     else if (a == "--storage-retry-seconds")
       o.storage_retry_seconds = parse_int(a, value(), 0, 86400);
+    else if (a == "--cancel-grace-seconds")
+      o.cancel_grace_seconds = parse_int(a, value(), 1, 86400);
     else if (a == "--http-threads")
       o.http_threads = parse_int(a, value(), 2, 256);
     else if (a == "--access-log")
@@ -168,7 +170,7 @@ int serve_command(const Args& args) {
              "N]\n"
              "                        [--max-event-streams N] [--header-timeout S] [--body-timeout S] "
              "[--access-log]\n"
-             "                        [--storage-retry-seconds S]\n"
+             "                        [--storage-retry-seconds S] [--cancel-grace-seconds S]\n"
              "                        [--executor processes|local|slurm --shared-dir D [--partition P]\n"
              "                         [--account A] [--array-parallel K] [--time-limit T]\n"
              "                         [--flutterlab-binary PATH]]\n"
@@ -179,7 +181,8 @@ int serve_command(const Args& args) {
              "default):\n"
              "  each worker a process of its own, so a crash of a job ends that worker, never the "
              "server;\n"
-             "  local: worker threads of the server.\n"
+             "  a worker that has not stopped a canceled job within 10 s is killed; local: worker "
+             "threads.\n"
              "  Limits and what is refused: docs/api.md\n";
       return 0;
     }

@@ -54,29 +54,30 @@ void register_catalog_routes(GuardedServer& server, RouteContext& ctx) {
     const jobs::ServiceLimits& l = ctx.service->limits();
     json counts = json::object();
     for (const auto& [state, n] : ctx.service->store().count_by_state()) counts[state] = n;
-    send_json(res, 200,
-              {{"status", "ok"},
-               {"engine_version", engine_version},
-               {"schema_version", ctx.service->store().database().schema_version()},
-               {"jobs", counts},
-               {"executor", {{"name", ex.name}, {"workers", ex.workers}, {"busy", ex.busy}}},
-               {"connections",
-                {{"open", connections.open},
-                 {"reading", connections.reading},
-                 {"event_streams", ctx.event_streams.load()}}},
-               {"limits",
-                {{"max_body_bytes", ctx.options->max_body_bytes},
-                 {"max_queued", l.max_queued},
-                 {"max_mesh_nodes", l.max_mesh_nodes},
-                 {"max_node_updates", l.max_node_updates},
-                 {"max_time_steps", l.max_time_steps},
-                 {"max_result_rows", l.max_result_rows},
-                 {"max_tbar_end", l.max_tbar_end},
-                 {"max_sync_tbar_end", l.max_sync_tbar_end},
-                 {"max_event_streams", ctx.options->max_event_streams},
-                 {"max_header_bytes", ctx.options->max_header_bytes},
-                 {"max_reading_connections", server.limits().max_reading}}},
-               {"scaling", has_scaling_routes()}});
+    send_json(
+        res, 200,
+        {{"status", "ok"},
+         {"engine_version", engine_version},
+         {"schema_version", ctx.service->store().database().schema_version()},
+         {"jobs", counts},
+         {"executor", {{"name", ex.name}, {"workers", ex.workers}, {"busy", ex.busy}, {"alive", ex.alive}}},
+         {"connections",
+          {{"open", connections.open},
+           {"reading", connections.reading},
+           {"event_streams", ctx.event_streams.load()}}},
+         {"limits",
+          {{"max_body_bytes", ctx.options->max_body_bytes},
+           {"max_queued", l.max_queued},
+           {"max_mesh_nodes", l.max_mesh_nodes},
+           {"max_node_updates", l.max_node_updates},
+           {"max_time_steps", l.max_time_steps},
+           {"max_result_rows", l.max_result_rows},
+           {"max_tbar_end", l.max_tbar_end},
+           {"max_sync_tbar_end", l.max_sync_tbar_end},
+           {"max_event_streams", ctx.options->max_event_streams},
+           {"max_header_bytes", ctx.options->max_header_bytes},
+           {"max_reading_connections", server.limits().max_reading}}},
+         {"scaling", has_scaling_routes()}});
   });
   server.Get("/v1/presets", [](const httplib::Request&, httplib::Response& res) {
     send_json(res, 200, {{"presets", server::presets_json()}});

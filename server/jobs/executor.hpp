@@ -39,8 +39,9 @@ struct ExecutorContext {
 
 struct ExecutorStatus {
   std::string name;
-  int workers = 0;
-  int busy = 0;
+  int workers = 0;  // configured
+  int busy = 0;     // running a job now
+  int alive = 0;    // able to take a job now (worker processes: those running; a gap means restarts)
 };
 
 class Executor {

@@ -73,7 +73,7 @@ void LocalPoolExecutor::cancel_running(JobId id) {
 
 ExecutorStatus LocalPoolExecutor::status() const {
   std::lock_guard lock(mutex_);
-  return {"local", n_workers_, static_cast<int>(running_.size())};
+  return {"local", n_workers_, static_cast<int>(running_.size()), started_ ? n_workers_ : 0};
 }
 
 void LocalPoolExecutor::worker_loop() {

@@ -20,8 +20,8 @@ using Clock = std::chrono::steady_clock;
 
 /// fork + exec of `argv` with stdin and stdout on /dev/null (the server's stdout carries its
 /// listening line), stderr shared, `wake_fd` as descriptor 3 and no other (the listening socket
-/// stays the server's), an out-of-memory score 500 above the server's, and SIGTERM once the server
-/// is gone. Only async-signal-safe calls between
+/// stays the server's), an out-of-memory score 500 above the server's, a process group of its own,
+/// and SIGTERM once the server is gone. Only async-signal-safe calls between
 /// fork and exec.
 long fork_worker(const std::vector<std::string>& argv, int wake_fd) {
   int own_score = 0;
@@ -35,6 +35,7 @@ long fork_worker(const std::vector<std::string>& argv, int wake_fd) {
   if (pid != 0) return pid;  // the server (or -1)
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (::getppid() != parent) ::_exit(0);  // the server died before prctl took effect
+  ::setpgid(0, 0);  // a Ctrl-C at the terminal reaches the server alone, which stops its workers
   // Out of memory, the kernel is to end a worker (its job then fails naming SIGKILL), not the server.
   const int oom = ::open("/proc/self/oom_score_adj", O_WRONLY);
   if (oom >= 0) {
@@ -70,10 +71,11 @@ std::string describe_exit(int wait_status) {
 }
 
 ProcessPoolExecutor::ProcessPoolExecutor(ExecutorContext context, int workers,
-                                         std::vector<std::string> worker_command)
+                                         std::vector<std::string> worker_command, double cancel_grace_seconds)
     : ctx_(std::move(context)),
       command_(std::move(worker_command)),
-      children_(static_cast<std::size_t>(std::max(1, workers))) {}
+      children_(static_cast<std::size_t>(std::max(1, workers))),
+      cancel_grace_seconds_(cancel_grace_seconds) {}
 
 ProcessPoolExecutor::~ProcessPoolExecutor() { stop(); }
 
@@ -154,8 +156,34 @@ void ProcessPoolExecutor::monitor_loop() {
       }
       if (c.pid < 0 && Clock::now() >= c.restart_at) spawn(c);
     }
+    if (Clock::now() >= next_cancel_check_) {
+      next_cancel_check_ = Clock::now() + std::chrono::seconds(1);
+      enforce_cancels();
+    }
     wake_.wait_for(lock, std::chrono::milliseconds(100), [&] { return stopping_; });
   }
+}
+
+void ProcessPoolExecutor::enforce_cancels() {
+  std::vector<std::pair<store::JobId, std::string>> asked;
+  try {
+    asked = ctx_.store->running_cancel_requested();
+  } catch (const std::exception&) {
+    return;  // the next check
+  }
+  std::map<store::JobId, Clock::time_point> still;
+  for (const auto& [id, owner] : asked) {
+    const auto seen = cancel_seen_.try_emplace(id, Clock::now()).first->second;
+    still.emplace(id, seen);
+    if (Clock::now() - seen < std::chrono::duration<double>(cancel_grace_seconds_)) continue;
+    for (Child& c : children_)
+      if (c.pid > 0 && owner.rfind(process_owner_prefix(c.pid), 0) == 0) {
+        std::cerr << "flutterlab: job " << id << " was canceled " << std::lround(cancel_grace_seconds_)
+                  << " s ago and worker process " << c.pid << " has not stopped it: killing the worker\n";
+        ::kill(static_cast<pid_t>(c.pid), SIGKILL);  // reaped by the loop: the job ends canceled
+      }
+  }
+  cancel_seen_ = std::move(still);
 }
 
 void ProcessPoolExecutor::stop() {
@@ -195,13 +223,14 @@ void ProcessPoolExecutor::stop() {
 
 ExecutorStatus ProcessPoolExecutor::status() const {
   std::vector<std::string> prefixes;
-  for (long pid : worker_pids()) prefixes.push_back(process_owner_prefix(pid));
+  const std::vector<long> pids = worker_pids();
+  for (long pid : pids) prefixes.push_back(process_owner_prefix(pid));
   int busy = 0;
   try {
     busy = ctx_.store->running_under(prefixes);
   } catch (const std::exception&) {
   }
-  return {"processes", static_cast<int>(children_.size()), busy};
+  return {"processes", static_cast<int>(children_.size()), busy, static_cast<int>(pids.size())};
 }
 
 std::vector<long> ProcessPoolExecutor::worker_pids() const {

@@ -6,12 +6,15 @@
 // records what happened to the job the child ran (back to the queue, or failed with kind `system`
 // naming the signal once its attempts are used up, JobStore::recover_lost_owner) and starts another
 // child. Cancel requests reach the children through the store, and their progress and results go
-// there as a worker's do. A stop sends the children SIGTERM: they hand their running jobs back to
+// there as a worker's do; a worker that has not stopped a canceled job within the grace (an engine
+// stuck where it does not look at the cancel flag) is killed, and the job ends canceled. A stop
+// sends the children SIGTERM: they hand their running jobs back to
 // the queue, as the local pool does. Each child reads a wake pipe (its descriptor 3): a byte when a
 // job is queued, so it starts at once; the pipe's end, when the server is gone, stops the child
 // (and PR_SET_PDEATHSIG sends it SIGTERM).
 #include <chrono>
 #include <condition_variable>
+#include <map>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -25,7 +28,10 @@ class ProcessPoolExecutor final : public Executor {
  public:
   /// `worker_command`: the argv that starts one worker process on the store's data folder; the
   /// program is always the server's own binary (/proc/self/exe), argv[0] only its name.
-  ProcessPoolExecutor(ExecutorContext context, int workers, std::vector<std::string> worker_command);
+  /// `cancel_grace_seconds`: a worker still running a job this long after its cancel was asked (an
+  /// engine stuck where it does not look at the cancel flag) is killed, and the job canceled.
+  ProcessPoolExecutor(ExecutorContext context, int workers, std::vector<std::string> worker_command,
+                      double cancel_grace_seconds = 10.0);
   ~ProcessPoolExecutor() override;
 
   void start() override;
@@ -45,6 +51,8 @@ class ProcessPoolExecutor final : public Executor {
     int wake_fd = -1;      // the write end of its wake pipe (its descriptor 3; --wake-fd)
   };
   void close_wake(Child& c);
+  /// Kills the workers that have not stopped a canceled job within the grace (every second).
+  void enforce_cancels();
   void monitor_loop();
   void spawn(Child& c);
   /// A child that ended: its jobs recovered, its restart scheduled.
@@ -53,6 +61,9 @@ class ProcessPoolExecutor final : public Executor {
   ExecutorContext ctx_;
   std::vector<std::string> command_;
   std::vector<Child> children_;
+  double cancel_grace_seconds_;
+  std::map<store::JobId, std::chrono::steady_clock::time_point> cancel_seen_;  // first seen asked
+  std::chrono::steady_clock::time_point next_cancel_check_{};
   std::thread monitor_;
   mutable std::mutex mutex_;
   std::mutex stop_mutex_;

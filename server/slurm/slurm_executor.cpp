@@ -65,7 +65,7 @@ void SlurmExecutor::cancel_running(JobId) { job_queued(); }  // the loop reads c
 
 ExecutorStatus SlurmExecutor::status() const {
   std::lock_guard lock(mutex_);
-  return {"slurm", client_.options().max_parallel, active_};
+  return {"slurm", client_.options().max_parallel, active_, client_.options().max_parallel};
 }
 
 void SlurmExecutor::loop() {

@@ -385,6 +385,16 @@ int JobStore::recover_lost_owner(const std::string& owner_prefix, const std::str
   return static_cast<int>(stale.size());
 }
 
+std::vector<std::pair<JobId, std::string>> JobStore::running_cancel_requested() {
+  std::lock_guard lock(db_.mutex());
+  Statement s = db_.prepare(
+      "SELECT id, lease_owner FROM jobs WHERE state = 'running' AND cancel_requested = 1 AND lease_owner IS "
+      "NOT NULL");
+  std::vector<std::pair<JobId, std::string>> jobs;
+  while (s.step()) jobs.emplace_back(s.column_int(0), s.column_text(1));
+  return jobs;
+}
+
 int JobStore::running_under(const std::vector<std::string>& owner_prefixes) {
   std::lock_guard lock(db_.mutex());
   int n = 0;

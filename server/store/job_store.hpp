@@ -145,6 +145,8 @@ class JobStore {
   /// ("was killed by signal 11 (Segmentation fault)"), in the failure once the attempts are used up
   /// and in the transition log. Returns how many.
   int recover_lost_owner(const std::string& owner_prefix, const std::string& how);
+  /// The running jobs whose cancel was asked, with their lease owners.
+  std::vector<std::pair<JobId, std::string>> running_cancel_requested();
   /// How many jobs run under owners that begin with one of `owner_prefixes`.
   int running_under(const std::vector<std::string>& owner_prefixes);
 

@@ -5,7 +5,8 @@
 // and honours the cancel flag every step, as the real engine does. Deterministic, so the cache and
 // exactly-once checks can compare results. FLUTTERLAB_FAKE_FAULTS="13:segv,14:abort" makes a case
 // whose initial.alpha_deg is 13 end its process with that fault at its third step (segv, abort,
-// kill, exit: the faults of an engine that the worker processes of `--executor processes` contain).
+// kill, exit: the faults of an engine that the worker processes of `--executor processes` contain;
+// hang: stuck for ever without looking at the cancel flag).
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -39,6 +40,8 @@ inline void fake_fault(double alpha_deg) {
     if (kind == "abort") std::abort();
     if (kind == "kill") std::raise(SIGKILL);
     if (kind == "exit") std::_Exit(3);
+    if (kind == "hang")  // stuck where the cancel flag is not looked at
+      for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
 }
 

@@ -46,12 +46,14 @@ bool eventually(Pred done, double seconds = 10.0) {
 
 /// A test server with two worker processes on a fresh data folder; `faults` as FLUTTERLAB_FAKE_FAULTS.
 struct ProcessServer {
-  explicit ProcessServer(const std::string& faults = "", const std::string& binary = FLUTTERLAB_TEST_SERVER)
+  explicit ProcessServer(const std::string& faults = "", const std::string& binary = FLUTTERLAB_TEST_SERVER,
+                         const std::vector<std::string>& more = {})
       : dir(flutterlab::testing::make_temp_dir("processes")) {
     ::setenv("FLUTTERLAB_FAKE_FAULTS", faults.c_str(), 1);
-    server = std::make_unique<ServerProcess>(
-        binary, std::vector<std::string>{"--port", "0", "--data", dir.string(), "--workers", "2", "--no-web",
-                                         "--executor", "processes"});
+    std::vector<std::string> args{"--port", "0",        "--data",     dir.string(), "--workers",
+                                  "2",      "--no-web", "--executor", "processes"};
+    args.insert(args.end(), more.begin(), more.end());
+    server = std::make_unique<ServerProcess>(binary, args);
     ::unsetenv("FLUTTERLAB_FAKE_FAULTS");
   }
   ~ProcessServer() {
@@ -117,6 +119,8 @@ TEST(ProcessPool, AJobWhoseFaultEndsItsWorkerFailsNamingItAndTheRestGoOn) {
   EXPECT_EQ(health["status"], "ok");
   EXPECT_EQ(health["executor"]["name"], "processes");
   EXPECT_TRUE(eventually([&] { return children_of(s.server->pid()).size() == 2; }));
+  EXPECT_TRUE(eventually([&] { return body_json(c.Get("/v1/health"))["executor"]["alive"] == 2; }));
+  EXPECT_EQ(body_json(c.Get("/v1/health"))["executor"]["busy"], 0);
   EXPECT_TRUE(s.server->alive());
 }
 
@@ -134,6 +138,17 @@ TEST(ProcessPool, WorkersAreTheKernelsFirstChoiceOutOfMemory) {
   for (pid_t w : workers)  // set between fork and exec: wait for the child to get there
     EXPECT_TRUE(eventually([&] { return score(w) >= score(s.server->pid()) + 500; }))
         << w << ": " << score(w);
+}
+
+// A Ctrl-C at the terminal goes to the foreground process group: the server's alone, so that it
+// stops its workers in order (their jobs handed back) instead of racing them.
+TEST(ProcessPool, WorkersAreOutsideTheServersProcessGroup) {
+  ProcessServer s;
+  const std::set<pid_t> workers = children_of(s.server->pid());
+  ASSERT_EQ(workers.size(), 2u);
+  for (pid_t w : workers)  // set between fork and exec
+    EXPECT_TRUE(eventually([&] { return ::getpgid(w) == w; })) << w;
+  EXPECT_NE(::getpgid(*workers.begin()), ::getpgid(s.server->pid()));
 }
 
 TEST(ProcessPool, AWorkerKilledUnderAJobHandsItToAnotherThatFinishesIt) {
@@ -159,12 +174,37 @@ TEST(ProcessPool, ACancelReachesTheWorkerProcess) {
   auto c = s.server->client();
   ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.05; })["state"],
             "running");
+  const pid_t worker = s.worker_of(id);
   const auto r = c.Post(("/v1/jobs/" + std::to_string(id) + "/cancel").c_str(), "", "application/json");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 202);
   const json j = wait_for_job(c, id, is_terminal_state, 10.0);
   EXPECT_EQ(j["state"], "canceled");
   EXPECT_LT(j["progress"]["fraction"].get<double>(), 0.9);  // stopped, not run to its end
+  EXPECT_TRUE(children_of(s.server->pid()).count(worker));  // by the engine's flag: the worker lives on
+}
+
+// An engine stuck where it does not look at the cancel flag: the worker is killed once the grace
+// (here 1 s) is over, the job ends canceled, and a new worker runs the next job.
+TEST(ProcessPool, ACanceledJobWhoseEngineDoesNotStopHasItsWorkerKilled) {
+  ProcessServer s("17:hang", FLUTTERLAB_TEST_SERVER, {"--cancel-grace-seconds", "1"});
+  const long long id = s.submit(17.0, 20.0);
+  auto c = s.server->client();
+  ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["state"] == "running"; })["state"], "running");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // stuck by now (its third step)
+  const pid_t worker = s.worker_of(id);
+  const auto asked = std::chrono::steady_clock::now();
+  const auto r = c.Post(("/v1/jobs/" + std::to_string(id) + "/cancel").c_str(), "", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 202);
+  const json j = wait_for_job(c, id, is_terminal_state, 10.0);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+  EXPECT_EQ(j["state"], "canceled") << j.dump();
+  EXPECT_GE(took, 0.9);  // the grace first
+  EXPECT_LT(took, 5.0);
+  EXPECT_FALSE(children_of(s.server->pid()).count(worker));
+  const long long next = s.submit(1.0);
+  EXPECT_EQ(wait_for_job(c, next, is_terminal_state, 20.0)["state"], "succeeded");
 }
 
 TEST(ProcessPool, AStoppedOrKilledServerLeavesNoWorkerAndItsJobQueued) {
