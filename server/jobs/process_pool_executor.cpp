@@ -101,12 +101,14 @@ void ProcessPoolExecutor::spawn(Child& c) {
   }
   ::fcntl(wake[1], F_SETFL, O_NONBLOCK);  // a child that does not read never blocks the server
   c.pid = fork_worker(command_, wake[0]);
+  const int fork_error = errno;
   ::close(wake[0]);
   c.wake_fd = wake[1];
   c.started = Clock::now();
   if (c.pid < 0) {
-    std::cerr << "flutterlab: cannot start a worker process: " << std::strerror(errno) << "\n";
+    std::cerr << "flutterlab: cannot start a worker process: " << std::strerror(fork_error) << "\n";
     c.restart_at = Clock::now() + std::chrono::seconds(1);
+    close_wake(c);
   }
 }
 
