@@ -133,13 +133,18 @@ int worker_process_main(const Args& args, jobs::JobRunner runner) {
 std::vector<std::string> worker_command(const app::ServerOptions& o, const std::vector<std::string>& prefix) {
   std::vector<std::string> argv{std::filesystem::read_symlink("/proc/self/exe").string()};
   argv.insert(argv.end(), prefix.begin(), prefix.end());
-  for (const std::string& a :
-       {std::string("--worker-process"), std::string("--data"),
-        std::filesystem::absolute(o.data_dir).string(), std::string("--core-share"),
-        std::to_string(o.workers), std::string("--lease-seconds"),
-        std::to_string(std::lround(o.lease_seconds)), std::string("--storage-retry-seconds"),
-        std::to_string(std::lround(o.storage_retry_seconds)), std::string("--wake-fd"), std::string("3")})
-    argv.push_back(a);
+  const std::vector<std::string> rest{"--worker-process",
+                                      "--data",
+                                      std::filesystem::absolute(o.data_dir).string(),
+                                      "--core-share",
+                                      std::to_string(o.workers),
+                                      "--lease-seconds",
+                                      std::to_string(std::lround(o.lease_seconds)),
+                                      "--storage-retry-seconds",
+                                      std::to_string(std::lround(o.storage_retry_seconds)),
+                                      "--wake-fd",
+                                      "3"};
+  argv.insert(argv.end(), rest.begin(), rest.end());
   return argv;
 }
 

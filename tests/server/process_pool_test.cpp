@@ -30,8 +30,6 @@ using nlohmann::json;
 
 namespace {
 
-bool alive(pid_t pid) { return flutterlab::testing::process_exists(pid); }
-
 /// Waits up to `seconds` for `done()`.
 template <class Pred>
 bool eventually(Pred done, double seconds = 10.0) {
@@ -68,6 +66,17 @@ struct ProcessServer {
   json job(long long id) {
     auto c = server->client();
     return body_json(c.Get(("/v1/jobs/" + std::to_string(id)).c_str()));
+  }
+  /// Job `id` once it has run past `fraction` of its steps (or its last state after 20 s).
+  json once_past(long long id, double fraction) {
+    auto c = server->client();
+    return wait_for_job(c, id, [&](const json& j) { return j["progress"]["fraction"] > fraction; });
+  }
+  /// POST /v1/jobs/{id}/cancel: the status.
+  int cancel(long long id) {
+    auto c = server->client();
+    const auto r = c.Post(("/v1/jobs/" + std::to_string(id) + "/cancel").c_str(), "", "application/json");
+    return r ? r->status : -1;
   }
   /// The pid of the worker process that holds job `id` (its lease owner "host:pid:nonce"), or 0.
   pid_t worker_of(long long id) {
@@ -155,8 +164,7 @@ TEST(ProcessPool, AWorkerKilledUnderAJobHandsItToAnotherThatFinishesIt) {
   ProcessServer s;
   const long long id = s.submit(1.0, 4.0);  // 40 steps of 20 ms
   auto c = s.server->client();
-  ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.1; })["state"],
-            "running");
+  ASSERT_EQ(s.once_past(id, 0.1)["state"], "running");
   const pid_t first = s.worker_of(id);
   ASSERT_GT(first, 0);
   ASSERT_EQ(::kill(first, SIGKILL), 0);
@@ -172,12 +180,9 @@ TEST(ProcessPool, ACancelReachesTheWorkerProcess) {
   ProcessServer s;
   const long long id = s.submit(1.0, 20.0);  // 200 steps of 20 ms
   auto c = s.server->client();
-  ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.05; })["state"],
-            "running");
+  ASSERT_EQ(s.once_past(id, 0.05)["state"], "running");
   const pid_t worker = s.worker_of(id);
-  const auto r = c.Post(("/v1/jobs/" + std::to_string(id) + "/cancel").c_str(), "", "application/json");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 202);
+  EXPECT_EQ(s.cancel(id), 202);
   const json j = wait_for_job(c, id, is_terminal_state, 10.0);
   EXPECT_EQ(j["state"], "canceled");
   EXPECT_LT(j["progress"]["fraction"].get<double>(), 0.9);  // stopped, not run to its end
@@ -194,9 +199,7 @@ TEST(ProcessPool, ACanceledJobWhoseEngineDoesNotStopHasItsWorkerKilled) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // stuck by now (its third step)
   const pid_t worker = s.worker_of(id);
   const auto asked = std::chrono::steady_clock::now();
-  const auto r = c.Post(("/v1/jobs/" + std::to_string(id) + "/cancel").c_str(), "", "application/json");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 202);
+  EXPECT_EQ(s.cancel(id), 202);
   const json j = wait_for_job(c, id, is_terminal_state, 10.0);
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
   EXPECT_EQ(j["state"], "canceled") << j.dump();
@@ -212,16 +215,15 @@ TEST(ProcessPool, AStoppedOrKilledServerLeavesNoWorkerAndItsJobQueued) {
     SCOPED_TRACE(hard ? "SIGKILL" : "SIGTERM");
     ProcessServer s;
     const long long id = s.submit(1.0, 20.0);
-    auto c = s.server->client();
-    ASSERT_EQ(wait_for_job(c, id, [](const json& j) { return j["progress"]["fraction"] > 0.05; })["state"],
-              "running");
+    ASSERT_EQ(s.once_past(id, 0.05)["state"], "running");
     const std::set<pid_t> workers = children_of(s.server->pid());
     ASSERT_EQ(workers.size(), 2u);
     if (hard)
       s.server->kill_hard();
     else
       EXPECT_EQ(s.server->terminate(), 0);
-    for (pid_t w : workers) EXPECT_TRUE(eventually([&] { return !alive(w); })) << w;
+    for (pid_t w : workers)
+      EXPECT_TRUE(eventually([&] { return !flutterlab::testing::process_exists(w); })) << w;
     flutterlab::store::JobStore store(s.dir / "flutterlab.sqlite3");
     EXPECT_TRUE(eventually([&] { return store.find(id)->state == flutterlab::store::JobState::queued; }));
     EXPECT_EQ(store.find(id)->attempts, 0);  // handed back, no attempt used up
