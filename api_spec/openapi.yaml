@@ -479,7 +479,9 @@ paths:
       description: |
         For `aero_model: theodorsen` with kind `response`, `flutter` or `closed_loop`, simulated time up
         to the server's `max_sync_tbar_end` and a few seconds of wall time; anything else is refused with
-        422 naming the field and pointing at POST /v1/jobs.
+        422 naming the field and pointing at POST /v1/jobs. With the server's default executor the run
+        is computed in a worker process of its own, so a fault of the engine ends that process, never
+        the server (500).
       tags: [ calculations ]
       requestBody:
         $ref: '#/components/requestBodies/Case'
@@ -502,6 +504,15 @@ paths:
           $ref: '#/components/responses/InvalidInput'
         '429':
           $ref: '#/components/responses/TooManyRequests'
+        '500':
+          description: >-
+            The run ended the worker process it ran in (a crash, an abort, the out-of-memory killer);
+            `detail` names what ended it. The server goes on, and the next run starts another worker
+            process.
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
         '403':
           $ref: '#/components/responses/Forbidden'
         '421':

@@ -23,6 +23,12 @@ std::unique_ptr<jobs::Executor> make_executor(const ServerOptions& o, jobs::Exec
   return std::make_unique<jobs::LocalPoolExecutor>(std::move(ctx), o.workers);
 }
 
+/// Where POST /v1/run runs: worker processes when the options name their command, else here.
+std::unique_ptr<jobs::SyncRunner> make_sync_runner(const ServerOptions& o, const jobs::JobRunner& runner) {
+  if (!o.sync_worker_command.empty()) return std::make_unique<jobs::ProcessSyncRunner>(o.sync_worker_command);
+  return std::make_unique<jobs::InProcessSyncRunner>(runner);
+}
+
 /// Removes the temporary files of result writes an earlier process left, saying so; returns how many.
 int remove_leftover_temporaries(const std::filesystem::path& data_dir) {
   const int removed = jobs::remove_orphaned_temporaries(data_dir);
@@ -52,7 +58,7 @@ struct App::Impl {
                                                          jobs::process_owner_id(), options.lease_seconds})),
         service(store, *executor, events, options.data_dir, options.limits),
         leftover_temporaries(remove_leftover_temporaries(options.data_dir)),
-        http(options, service, runner) {}
+        http(options, service, make_sync_runner(options, runner)) {}
 };
 
 App::App(ServerOptions options, jobs::JobRunner runner) {

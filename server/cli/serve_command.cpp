@@ -8,6 +8,7 @@
 #include "server/app/serve.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/serve_options.hpp"
+#include "server/jobs/sync_run.hpp"
 #include "server/json/result_json.hpp"
 
 namespace flutterlab::cli {
@@ -57,6 +58,8 @@ app::ServerOptions parse_serve_options(const Args& args) {
       o.limits.max_queued = static_cast<std::size_t>(parse_int(a, value(), 1, 1000000));
     else if (a == "--storage-retry-seconds")
       o.storage_retry_seconds = parse_int(a, value(), 0, 86400);
+    else if (a == "--sync-wall-seconds")
+      o.limits.sync_wall_seconds = parse_int(a, value(), 1, 300);
     else if (a == "--cancel-grace-seconds")
       o.cancel_grace_seconds = parse_int(a, value(), 1, 86400);
     else if (a == "--http-threads")
@@ -130,9 +133,24 @@ int worker_process_main(const Args& args, jobs::JobRunner runner) {
 }
 }  // namespace
 
-std::vector<std::string> worker_command(const app::ServerOptions& o, const std::vector<std::string>& prefix) {
+namespace {
+/// The server's binary and the words before its `serve` options (argv[0] only a name: the child
+/// execs /proc/self/exe).
+std::vector<std::string> own_command(const std::vector<std::string>& prefix) {
   std::vector<std::string> argv{std::filesystem::read_symlink("/proc/self/exe").string()};
   argv.insert(argv.end(), prefix.begin(), prefix.end());
+  return argv;
+}
+}  // namespace
+
+std::vector<std::string> sync_worker_command(const std::vector<std::string>& prefix) {
+  std::vector<std::string> argv = own_command(prefix);
+  argv.push_back("--sync-worker");
+  return argv;
+}
+
+std::vector<std::string> worker_command(const app::ServerOptions& o, const std::vector<std::string>& prefix) {
+  std::vector<std::string> argv = own_command(prefix);
   const std::vector<std::string> rest{"--worker-process",
                                       "--data",
                                       std::filesystem::absolute(o.data_dir).string(),
@@ -152,8 +170,10 @@ int serve_main(const Args& args, jobs::JobRunner runner, const std::vector<std::
   app::block_stop_signals();  // before any thread starts, so only the watcher receives them
   try {
     if (!args.empty() && args[0] == "--worker-process") return worker_process_main(args, std::move(runner));
+    if (args.size() == 1 && args[0] == "--sync-worker") return jobs::sync_worker_main(3, 4, runner);
     app::ServerOptions o = parse_serve_options(args);
     if (o.executor == "processes") o.worker_command = worker_command(o, command_prefix);
+    if (o.executor != "local") o.sync_worker_command = sync_worker_command(command_prefix);
     return app::serve(o, std::move(runner));
   } catch (const InvalidInput& e) {
     std::cerr << server::input_error_json(e, 400).dump() << "\n";
@@ -175,7 +195,8 @@ int serve_command(const Args& args) {
              "N]\n"
              "                        [--max-event-streams N] [--header-timeout S] [--body-timeout S] "
              "[--access-log]\n"
-             "                        [--storage-retry-seconds S] [--cancel-grace-seconds S]\n"
+             "                        [--storage-retry-seconds S] [--cancel-grace-seconds S] "
+             "[--sync-wall-seconds S]\n"
              "                        [--executor processes|local|slurm --shared-dir D [--partition P]\n"
              "                         [--account A] [--array-parallel K] [--time-limit T]\n"
              "                         [--flutterlab-binary PATH]]\n"
@@ -186,8 +207,11 @@ int serve_command(const Args& args) {
              "default):\n"
              "  each worker a process of its own, so a crash of a job ends that worker, never the "
              "server;\n"
-             "  a worker that has not stopped a canceled job within 10 s is killed; local: worker "
-             "threads.\n"
+             "  a worker that has not stopped a canceled job within 10 s is killed; POST /v1/run runs "
+             "in a\n"
+             "  worker process too, stopped at 10 s of wall time (--sync-wall-seconds). local: worker "
+             "threads,\n"
+             "  and POST /v1/run in the request's thread.\n"
              "  Limits and what is refused: docs/api.md\n";
       return 0;
     }

@@ -64,10 +64,10 @@ struct HttpServer::Impl {
   bool bound = false;
   bool stopped = false;
 
-  Impl(const HttpOptions& o, jobs::JobService& service, jobs::JobRunner runner)
+  Impl(const HttpOptions& o, jobs::JobService& service, std::unique_ptr<jobs::SyncRunner> sync)
       : options(o), server(connection_limits(options)) {
     ctx.service = &service;
-    ctx.runner = std::move(runner);
+    ctx.sync = std::move(sync);
     ctx.options = &options;
     configure();
   }
@@ -294,8 +294,9 @@ struct HttpServer::Impl {
   }
 };
 
-HttpServer::HttpServer(const HttpOptions& options, jobs::JobService& service, jobs::JobRunner runner)
-    : impl_(std::make_unique<Impl>(options, service, std::move(runner))) {}
+HttpServer::HttpServer(const HttpOptions& options, jobs::JobService& service,
+                       std::unique_ptr<jobs::SyncRunner> sync)
+    : impl_(std::make_unique<Impl>(options, service, std::move(sync))) {}
 
 HttpServer::~HttpServer() = default;
 

@@ -11,6 +11,7 @@
 
 #include "server/jobs/executor.hpp"
 #include "server/jobs/job_service.hpp"
+#include "server/jobs/sync_run.hpp"
 
 namespace flutterlab::http {
 
@@ -42,9 +43,9 @@ std::string host_header_name(const std::string& host_header);
 
 class HttpServer {
  public:
-  /// Builds the routes over `service`; `runner` answers POST /v1/run. Throws std::runtime_error
+  /// Builds the routes over `service`; `sync` runs POST /v1/run. Throws std::runtime_error
   /// (e.g. a web folder that would shadow the API).
-  HttpServer(const HttpOptions& options, jobs::JobService& service, jobs::JobRunner runner);
+  HttpServer(const HttpOptions& options, jobs::JobService& service, std::unique_ptr<jobs::SyncRunner> sync);
   ~HttpServer();
 
   /// Binds the listening socket; returns the port.

@@ -2,6 +2,7 @@
 // Every route the server answers, and the registration of each group. Only server/http/*.cpp
 // include httplib.h.
 #include <atomic>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "server/http/http_server.hpp"
 #include "server/jobs/job_service.hpp"
+#include "server/jobs/sync_run.hpp"
 
 namespace httplib {
 struct Response;
@@ -29,7 +31,7 @@ std::vector<RouteInfo> route_table();
 /// What the route groups share.
 struct RouteContext {
   jobs::JobService* service = nullptr;
-  jobs::JobRunner runner;
+  std::unique_ptr<jobs::SyncRunner> sync;  // POST /v1/run
   const HttpOptions* options = nullptr;
   std::atomic<int> event_streams{0};
   std::atomic<int> sync_runs{0};

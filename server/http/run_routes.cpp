@@ -1,16 +1,17 @@
 // POST /v1/run: a short Theodorsen-model run or a classical flutter point, answered synchronously.
 // Bounded in simulated time, wall-clock time and concurrency; anything larger goes to POST /v1/jobs.
+// Run by the context's SyncRunner: in a worker process with executor processes or slurm, so a
+// fault of the engine ends that process and this request, never the server.
 #include <httplib.h>
 
 #include <atomic>
-#include <chrono>
+#include <iostream>
 
 #include "engine/core/errors.hpp"
 #include "server/http/guarded_server.hpp"
 #include "server/http/problem.hpp"
 #include "server/http/routes.hpp"
 #include "server/json/case_json.hpp"
-#include "server/json/result_json.hpp"
 
 namespace flutterlab::http {
 using nlohmann::json;
@@ -35,24 +36,16 @@ void register_run_routes(GuardedServer& server, RouteContext& ctx) {
       return send_problem(res, 429, "too many synchronous runs at once; retry, or submit to POST /v1/jobs");
     }
     SyncSlot slot{ctx.sync_runs};
-    // A wall-clock bound through the engine's own cancel flag, checked at each progress report.
-    std::atomic<bool> cancel{false};
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::milliseconds(static_cast<long>(limits.sync_wall_seconds * 1000));
-    RunControl control;
-    control.cancel = &cancel;
-    control.on_progress = [&](const Progress&) {
-      if (std::chrono::steady_clock::now() > deadline) cancel = true;
-    };
     try {
-      const simulation::RunResult r = ctx.runner(c, control);
-      send_json(res, 200, server::result_to_json(r, c));
-    } catch (const Cancelled&) {
-      throw InvalidInput("timeline.tbar_end", "the run took longer than the synchronous limit of " +
-                                                  std::to_string(static_cast<int>(limits.sync_wall_seconds)) +
-                                                  " s; submit it to POST /v1/jobs");
+      res.status = 200;
+      res.set_content(ctx.sync->run(c, limits.sync_wall_seconds), "application/json");
     } catch (const DivergenceError& e) {
       send_problem(res, 422, std::string("the run diverged: ") + e.what());
+    } catch (const jobs::SyncRunFault& e) {
+      std::cerr << "flutterlab: POST /v1/run: its worker process " << e.what() << "\n";
+      send_problem(res, 500,
+                   std::string("the run ended its worker process, which ") + e.what() +
+                       "; the server goes on (POST /v1/jobs runs a case with up to 3 attempts)");
     }
   });
 }

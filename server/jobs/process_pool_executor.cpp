@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,65 +9,15 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <iostream>
+
+#include "server/jobs/child_process.hpp"
 
 namespace flutterlab::jobs {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-
-/// fork + exec of `argv` with stdin and stdout on /dev/null (the server's stdout carries its
-/// listening line), stderr shared, `wake_fd` as descriptor 3 and no other (the listening socket
-/// stays the server's), an out-of-memory score 500 above the server's, a process group of its own,
-/// and SIGTERM once the server is gone. Only async-signal-safe calls between
-/// fork and exec.
-long fork_worker(const std::vector<std::string>& argv, int wake_fd) {
-  int own_score = 0;
-  std::ifstream("/proc/self/oom_score_adj") >> own_score;
-  const std::string score = std::to_string(std::min(1000, own_score + 500));
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid != 0) return pid;  // the server (or -1)
-  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-  if (::getppid() != parent) ::_exit(0);  // the server died before prctl took effect
-  ::setpgid(0, 0);  // a Ctrl-C at the terminal reaches the server alone, which stops its workers
-  // Out of memory, the kernel is to end a worker (its job then fails naming SIGKILL), not the server.
-  const int oom = ::open("/proc/self/oom_score_adj", O_WRONLY);
-  if (oom >= 0) {
-    if (::write(oom, score.data(), score.size()) < 0) {
-    }
-    ::close(oom);
-  }
-  const int null = ::open("/dev/null", O_RDWR);
-  if (null >= 0) {
-    ::dup2(null, 0);
-    ::dup2(null, 1);
-  }
-  if (wake_fd == 3)
-    ::fcntl(3, F_SETFD, 0);
-  else
-    ::dup2(wake_fd, 3);
-  ::close_range(4, ~0U, 0);
-  // This process's own binary, as it was loaded: the same engine version as the server's cache
-  // keys even when the file was replaced (an upgrade) since the server started.
-  ::execv("/proc/self/exe", args.data());
-  ::_exit(127);
-}
 }  // namespace
-
-std::string describe_exit(int wait_status) {
-  if (WIFSIGNALED(wait_status)) {
-    const int sig = WTERMSIG(wait_status);
-    const char* name = ::strsignal(sig);
-    return "was killed by signal " + std::to_string(sig) + (name ? " (" + std::string(name) + ")" : "");
-  }
-  if (WIFEXITED(wait_status)) return "exited with status " + std::to_string(WEXITSTATUS(wait_status));
-  return "ended (wait status " + std::to_string(wait_status) + ")";
-}
 
 ProcessPoolExecutor::ProcessPoolExecutor(ExecutorContext context, int workers,
                                          std::vector<std::string> worker_command, double cancel_grace_seconds)
@@ -100,7 +49,7 @@ void ProcessPoolExecutor::spawn(Child& c) {
     return;
   }
   ::fcntl(wake[1], F_SETFL, O_NONBLOCK);  // a child that does not read never blocks the server
-  c.pid = fork_worker(command_, wake[0]);
+  c.pid = start_child(command_, {wake[0]});
   const int fork_error = errno;
   ::close(wake[0]);
   c.wake_fd = wake[1];

@@ -72,8 +72,4 @@ class ProcessPoolExecutor final : public Executor {
   bool started_ = false;
 };
 
-/// What a wait status says happened to a process: "was killed by signal 11 (Segmentation fault)",
-/// "exited with status 3".
-std::string describe_exit(int wait_status);
-
 }  // namespace flutterlab::jobs

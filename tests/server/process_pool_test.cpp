@@ -250,3 +250,124 @@ TEST(ProcessPool, AWorkerStartedAfterTheBinaryWasRemovedRunsTheServersOwn) {
   auto c = s.server->client();
   EXPECT_EQ(wait_for_job(c, id, is_terminal_state, 20.0)["state"], "succeeded");
 }
+
+// POST /v1/run in a worker process of its own (executor processes): a fault of the engine under a
+// synchronous run ends that process and answers that request 500 naming the fault, and the server
+// and the next run go on; a run that does not stop at its wall-clock bound is ended from outside.
+namespace {
+json run_sync(ProcessServer& s, const json& doc, int* status = nullptr) {
+  auto c = s.server->client();
+  const auto r = post_json(c, "/v1/run", doc);
+  if (status) *status = r ? r->status : -1;
+  return r ? json::parse(r->body, nullptr, false) : json();
+}
+
+/// The children of the server that are not its job workers: the worker processes of POST /v1/run.
+std::set<pid_t> sync_workers(ProcessServer& s, const std::set<pid_t>& job_workers) {
+  std::set<pid_t> out;
+  for (pid_t p : children_of(s.server->pid()))
+    if (!job_workers.count(p)) out.insert(p);
+  return out;
+}
+}  // namespace
+
+TEST(SyncRunProcess, AFaultOfTheEngineEndsItsWorkerProcessAndThatRequestNotTheServer) {
+  const std::vector<std::pair<std::string, std::string>> faults = {
+      {"segv", "was killed by signal 11 (Segmentation fault)"},
+      {"abort", "was killed by signal 6 (Aborted)"},
+      {"kill", "was killed by signal 9 (Killed)"},
+      {"exit", "exited with status 3"},
+  };
+  ProcessServer s("13:segv,14:abort,15:kill,16:exit");
+  int status = 0;
+  const json healthy = run_sync(s, short_case(1.0, 1.0), &status);
+  ASSERT_EQ(status, 200) << healthy.dump();
+  for (int k = 0; k < 4; ++k) {
+    SCOPED_TRACE(faults[k].first);
+    const json problem = run_sync(s, short_case(1.0, 13.0 + k), &status);
+    EXPECT_EQ(status, 500) << problem.dump();
+    const std::string detail = problem.value("detail", "");
+    EXPECT_NE(detail.find(faults[k].second), std::string::npos) << detail;
+    EXPECT_NE(detail.find("the server goes on"), std::string::npos) << detail;
+    // The next run, in a new worker process, answers as the first did.
+    EXPECT_EQ(run_sync(s, short_case(1.0, 1.0), &status), healthy);
+    EXPECT_EQ(status, 200);
+  }
+  EXPECT_TRUE(s.server->alive());
+  auto c = s.server->client();
+  EXPECT_EQ(body_json(c.Get("/v1/health"))["status"], "ok");
+}
+
+TEST(SyncRunProcess, ARunThatDoesNotStopAtItsBoundIsEndedFromOutside) {
+  ProcessServer s("17:hang", FLUTTERLAB_TEST_SERVER, {"--sync-wall-seconds", "1"});
+  const std::set<pid_t> job_workers = children_of(s.server->pid());
+  int status = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const json problem = run_sync(s, short_case(1.0, 17.0), &status);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(status, 422) << problem.dump();
+  EXPECT_EQ(problem["errors"][0]["field"], "timeline.tbar_end") << problem.dump();
+  EXPECT_GE(took, 1.0);
+  EXPECT_LT(took, 8.0);  // the bound, the 2-s grace, and a loaded machine's slack
+  EXPECT_TRUE(eventually([&] { return sync_workers(s, job_workers).empty(); }));  // killed and reaped
+  EXPECT_EQ(run_sync(s, short_case(1.0, 1.0), &status)["kind"], "response");
+  EXPECT_EQ(status, 200);
+  EXPECT_TRUE(s.server->alive());
+}
+
+// The engine's own stop at the bound (the cancel flag) comes back across the pipe as the same
+// input error, and the worker process lives on for the next run.
+TEST(SyncRunProcess, ARunPastItsBoundStopsItselfAndItsWorkerProcessStays) {
+  ProcessServer s("", FLUTTERLAB_TEST_SERVER, {"--sync-wall-seconds", "1"});
+  const std::set<pid_t> job_workers = children_of(s.server->pid());
+  int status = 0;
+  const json problem = run_sync(s, short_case(60.0, 1.0), &status);  // 600 fake steps of 20 ms
+  EXPECT_EQ(status, 422) << problem.dump();
+  EXPECT_EQ(problem["errors"][0]["field"], "timeline.tbar_end") << problem.dump();
+  const std::string message = problem["errors"][0]["message"];
+  EXPECT_NE(message.find("synchronous limit of 1 s"), std::string::npos) << message;
+  const std::set<pid_t> first = sync_workers(s, job_workers);
+  EXPECT_EQ(first.size(), 1u);
+  EXPECT_EQ(run_sync(s, short_case(1.0, 1.0), &status)["kind"], "response");
+  EXPECT_EQ(sync_workers(s, job_workers), first);  // the same process took the next run
+}
+
+// What a worker process answers is the document the server's own thread gives (executor local),
+// to the byte, for each kind POST /v1/run takes.
+TEST(SyncRunProcess, AnAnswerIsTheSameDocumentAsTheServersOwnThreadGives) {
+  ProcessServer processes;
+  ProcessServer local("", FLUTTERLAB_TEST_SERVER, {"--executor", "local"});
+  for (const std::string kind : {"response", "flutter", "closed_loop"}) {
+    SCOPED_TRACE(kind);
+    json doc = short_case(1.5, 0.7);
+    doc["kind"] = kind;
+    auto a = processes.server->client();
+    auto b = local.server->client();
+    const auto ra = post_json(a, "/v1/run", doc);
+    const auto rb = post_json(b, "/v1/run", doc);
+    ASSERT_TRUE(ra && rb);
+    EXPECT_EQ(ra->status, 200) << ra->body.substr(0, 300);
+    EXPECT_EQ(ra->status, rb->status);
+    EXPECT_EQ(ra->body, rb->body);
+    EXPECT_EQ(ra->get_header_value("Content-Type"), rb->get_header_value("Content-Type"));
+  }
+}
+
+TEST(SyncRunProcess, AStoppedOrKilledServerLeavesNoWorkerProcessOfItsRuns) {
+  for (const bool hard : {false, true}) {
+    SCOPED_TRACE(hard ? "SIGKILL" : "SIGTERM");
+    ProcessServer s;
+    const std::set<pid_t> job_workers = children_of(s.server->pid());
+    int status = 0;
+    run_sync(s, short_case(1.0, 1.0), &status);
+    ASSERT_EQ(status, 200);
+    const std::set<pid_t> sync = sync_workers(s, job_workers);
+    ASSERT_EQ(sync.size(), 1u);
+    if (hard)
+      s.server->kill_hard();
+    else
+      EXPECT_EQ(s.server->terminate(), 0);
+    for (pid_t w : sync)
+      EXPECT_TRUE(eventually([&] { return !flutterlab::testing::process_exists(w); })) << w;
+  }
+}
