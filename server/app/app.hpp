@@ -28,6 +28,9 @@ struct ServerOptions : http::HttpOptions {
   // how long a worker may take to stop a canceled job before it is killed.
   std::vector<std::string> worker_command;
   double cancel_grace_seconds = 10.0;
+  // A worker process whose engine has reported no progress this long fails its job and is
+  // replaced (executor processes; 0: never).
+  double stall_seconds = 1800.0;
   // The argv that starts a worker process of POST /v1/run (serve_main makes it with executor
   // processes or slurm); empty: the synchronous runs in the server's request threads.
   std::vector<std::string> sync_worker_command;

@@ -76,6 +76,7 @@ int work(const WorkOptions& o, jobs::JobRunner runner) {
   jobs::ExecutorContext ctx{&store,         &events, o.data_dir, std::move(runner), jobs::process_owner_id(),
                             o.lease_seconds};
   ctx.storage_retry_seconds = o.storage_retry_seconds;
+  ctx.stall_seconds = o.stall_seconds;
   jobs::LocalPoolExecutor executor(std::move(ctx), o.workers, o.core_share);
   executor.start();
   std::cout << nlohmann::json{{"worker", jobs::process_owner_id()},

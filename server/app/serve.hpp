@@ -40,6 +40,7 @@ struct WorkOptions {
   int core_share = 0;  // jobs sharing the cores (LocalPoolExecutor); 0: workers
   double lease_seconds = 30.0;
   double storage_retry_seconds = 600.0;
+  double stall_seconds = 0.0;  // a worker process's stall watchdog (ExecutorContext::stall_seconds)
   // A worker process's wake pipe from its server (-1: none): a byte means a job was queued; its
   // end means the server is gone, and the worker stops as on SIGTERM.
   int wake_fd = -1;

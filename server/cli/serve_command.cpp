@@ -58,6 +58,8 @@ app::ServerOptions parse_serve_options(const Args& args) {
       o.limits.max_queued = static_cast<std::size_t>(parse_int(a, value(), 1, 1000000));
     else if (a == "--storage-retry-seconds")
       o.storage_retry_seconds = parse_int(a, value(), 0, 86400);
+    else if (a == "--stall-seconds")
+      o.stall_seconds = parse_int(a, value(), 0, 604800);
     else if (a == "--sync-wall-seconds")
       o.limits.sync_wall_seconds = parse_int(a, value(), 1, 300);
     else if (a == "--cancel-grace-seconds")
@@ -110,7 +112,8 @@ app::ServerOptions parse_serve_options(const Args& args) {
 
 namespace {
 /// One worker process of `--executor processes`: `--worker-process --data D --core-share N
-/// --lease-seconds L --storage-retry-seconds S --wake-fd 3`, as the server writes it (worker_command).
+/// --lease-seconds L --storage-retry-seconds S --stall-seconds T --wake-fd 3`, as the server writes it
+/// (worker_command).
 int worker_process_main(const Args& args, jobs::JobRunner runner) {
   app::WorkOptions o;
   for (std::size_t i = 1; i + 1 < args.size(); i += 2) {
@@ -124,6 +127,8 @@ int worker_process_main(const Args& args, jobs::JobRunner runner) {
       o.lease_seconds = parse_int(a, v, 1, 86400);
     else if (a == "--storage-retry-seconds")
       o.storage_retry_seconds = parse_int(a, v, 0, 86400);
+    else if (a == "--stall-seconds")
+      o.stall_seconds = parse_int(a, v, 0, 604800);
     else if (a == "--wake-fd")
       o.wake_fd = parse_int(a, v, 0, 1 << 20);
     else
@@ -160,6 +165,8 @@ std::vector<std::string> worker_command(const app::ServerOptions& o, const std::
                                       std::to_string(std::lround(o.lease_seconds)),
                                       "--storage-retry-seconds",
                                       std::to_string(std::lround(o.storage_retry_seconds)),
+                                      "--stall-seconds",
+                                      std::to_string(std::lround(o.stall_seconds)),
                                       "--wake-fd",
                                       "3"};
   argv.insert(argv.end(), rest.begin(), rest.end());
@@ -196,7 +203,8 @@ int serve_command(const Args& args) {
              "                        [--max-event-streams N] [--header-timeout S] [--body-timeout S] "
              "[--access-log]\n"
              "                        [--storage-retry-seconds S] [--cancel-grace-seconds S] "
-             "[--sync-wall-seconds S]\n"
+             "[--stall-seconds S]\n"
+             "                        [--sync-wall-seconds S]\n"
              "                        [--executor processes|local|slurm --shared-dir D [--partition P]\n"
              "                         [--account A] [--array-parallel K] [--time-limit T]\n"
              "                         [--flutterlab-binary PATH]]\n"
@@ -207,8 +215,10 @@ int serve_command(const Args& args) {
              "default):\n"
              "  each worker a process of its own, so a crash of a job ends that worker, never the "
              "server;\n"
-             "  a worker that has not stopped a canceled job within 10 s is killed; POST /v1/run runs "
-             "in a\n"
+             "  a worker that has not stopped a canceled job within 10 s is killed, one whose engine "
+             "has\n"
+             "  reported no progress for 1800 s fails its job and is replaced (0: never); POST /v1/run "
+             "runs in a\n"
              "  worker process too, stopped at 10 s of wall time (--sync-wall-seconds). local: worker "
              "threads,\n"
              "  and POST /v1/run in the request's thread.\n"

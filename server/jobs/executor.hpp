@@ -35,6 +35,10 @@ struct ExecutorContext {
   // A result that cannot be written (a full disk) is tried again, 1, 2, 4, ... 30 s apart, for
   // this long before its job fails; the job says so in its progress meanwhile.
   double storage_retry_seconds = 600.0;
+  // A worker process of a process pool (one job at a time) whose engine has reported no progress
+  // for this long (stuck in a loop that neither reports nor looks at the cancel flag) fails its job
+  // with kind `system` and ends itself, so the pool starts another (0: never; LocalPoolExecutor).
+  double stall_seconds = 0.0;
 };
 
 struct ExecutorStatus {

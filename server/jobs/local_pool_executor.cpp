@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -174,6 +175,7 @@ void LocalPoolExecutor::run_one(const JobRecord& job) {
       auto last_write = std::chrono::steady_clock::now() - std::chrono::seconds(1);
       double shown = 0.0;  // the fraction a person saw: it only grows
       control.on_progress = [&](const Progress& p) {
+        running->sign_of_life();
         const auto now = std::chrono::steady_clock::now();
         if (p.fraction < 1.0 && now - last_write < std::chrono::milliseconds(100)) return;
         last_write = now;
@@ -230,6 +232,7 @@ StoredFile LocalPoolExecutor::store_result(const JobRecord& job, const std::stri
   const auto start = std::chrono::steady_clock::now();
   double wait = 1.0;
   for (;;) {
+    running.sign_of_life();  // waiting for a disk is not a stuck engine
     std::string error;
     try {
       return ctx_.write_result(ctx_.data_dir, job.input_hash, text);
@@ -277,6 +280,7 @@ void LocalPoolExecutor::housekeeping_loop() {
         for (const auto& [id, r] : running_) mine.push_back(id);
       }
       for (JobId id : ctx_.store->renew_leases(ctx_.owner, ctx_.lease_seconds, mine)) cancel_running(id);
+      end_stalled();
       if (ctx_.store->recover(owner_is_alive) > 0) {
         wake_.notify_all();
         ctx_.events->notify();
@@ -285,6 +289,39 @@ void LocalPoolExecutor::housekeeping_loop() {
       std::cerr << "flutterlab: housekeeping: " << e.what() << "\n";
     }
   }
+}
+
+void LocalPoolExecutor::end_stalled() {
+  if (ctx_.stall_seconds <= 0.0) return;
+  std::vector<JobId> stalled;
+  {
+    std::lock_guard lock(mutex_);
+    const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+    const auto limit = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(ctx_.stall_seconds))
+                           .count();
+    for (const auto& [id, r] : running_)
+      if (now - r->last_sign.load() > limit) stalled.push_back(id);
+  }
+  if (stalled.empty()) return;
+  const std::string seconds = std::to_string(std::lround(ctx_.stall_seconds));
+  for (JobId id : stalled) {
+    std::cerr << "flutterlab: job " << id << ": the engine has reported no progress for " << seconds
+              << " s; failing the job and ending this worker process\n";
+    record_end(
+        [&] {
+          ctx_.store->complete_failed(
+              id, ctx_.owner,
+              JobError{"system",
+                       "the engine reported no progress for " + seconds +
+                           " s (stuck where it neither reports nor looks at the cancel flag); its worker "
+                           "process was ended and the job not tried again (flutterlab serve --stall-seconds)",
+                       ""});
+        },
+        id);
+  }
+  ctx_.events->notify();
+  std::_Exit(75);  // the stuck thread cannot be stopped; the pool starts another worker process
 }
 
 }  // namespace flutterlab::jobs

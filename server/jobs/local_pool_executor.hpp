@@ -4,6 +4,7 @@
 // and then record completion under their lease. A housekeeping thread renews leases, passes cancel
 // requests made by other processes to running jobs, and requeues jobs of dead owners.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <map>
 #include <memory>
@@ -33,9 +34,17 @@ class LocalPoolExecutor final : public Executor {
   struct Running {
     std::atomic<bool> stop{false};
     std::atomic<bool> canceled_by_user{false};
+    // When the engine last reported progress (or the result's write was last tried): the stall
+    // watchdog's clock (ExecutorContext::stall_seconds).
+    std::atomic<std::chrono::steady_clock::rep> last_sign{
+        std::chrono::steady_clock::now().time_since_epoch().count()};
+    void sign_of_life() { last_sign = std::chrono::steady_clock::now().time_since_epoch().count(); }
   };
   void worker_loop();
   void housekeeping_loop();
+  /// With ExecutorContext::stall_seconds: a job whose engine has been silent that long fails, and
+  /// the process ends (its one worker thread cannot be stopped otherwise).
+  void end_stalled();
   void run_one(const store::JobRecord& job);
   /// Writes the job's result file, trying again while the write fails (ExecutorContext::
   /// storage_retry_seconds); throws Cancelled when the job is stopped, canceled or no longer this

@@ -371,3 +371,24 @@ TEST(SyncRunProcess, AStoppedOrKilledServerLeavesNoWorkerProcessOfItsRuns) {
       EXPECT_TRUE(eventually([&] { return !flutterlab::testing::process_exists(w); })) << w;
   }
 }
+
+// A job whose engine is stuck where it neither reports progress nor looks at the cancel flag, and
+// that nobody cancels: past --stall-seconds of silence its worker process fails it (kind system,
+// not tried again: a stuck engine is stuck again) and ends, and the pool starts another. A job that
+// runs longer than that but reports keeps going.
+TEST(ProcessPool, AJobWhoseEngineIsSilentPastTheStallLimitFailsAndItsWorkerIsReplaced) {
+  ProcessServer s("17:hang", FLUTTERLAB_TEST_SERVER, {"--stall-seconds", "1"});
+  const long long stuck = s.submit(17.0);
+  const long long reporting = s.submit(1.0, 25.0);  // 250 steps of 20 ms: 5 s, reporting every step
+  auto c = s.server->client();
+  const json j = wait_for_job(c, stuck, is_terminal_state, 30.0);
+  ASSERT_EQ(j["state"], "failed") << j.dump();
+  EXPECT_EQ(j["error"]["kind"], "system");
+  const std::string message = j["error"]["message"];
+  EXPECT_NE(message.find("no progress for 1 s"), std::string::npos) << message;
+  EXPECT_EQ(j["attempts"], 1);
+  EXPECT_EQ(wait_for_job(c, reporting, is_terminal_state, 30.0)["state"], "succeeded");
+  EXPECT_EQ(wait_for_job(c, s.submit(1.2), is_terminal_state, 20.0)["state"], "succeeded");
+  EXPECT_TRUE(eventually([&] { return body_json(c.Get("/v1/health"))["executor"]["alive"] == 2; }));
+  EXPECT_TRUE(s.server->alive());
+}
