@@ -148,6 +148,10 @@ set_tests_properties(examples.clients PROPERTIES LABELS examples TIMEOUT 600)
 add_test(NAME docs.commands
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_commands.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.commands PROPERTIES LABELS docs TIMEOUT 900)
+# Every option of `flutterlab serve --help` has a row (default, unit, range) in docs/service.md or docs/cluster.md.
+add_test(NAME docs.serve_options
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_options_documented.py $<TARGET_FILE:flutterlab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.serve_options PROPERTIES LABELS docs)
 
 # flutterlab run --out writes the flow field as VTK beside the JSON and CSV.
 add_test(NAME cli.writes_vtk
