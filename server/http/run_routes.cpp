@@ -44,7 +44,7 @@ void register_run_routes(GuardedServer& server, RouteContext& ctx) {
     } catch (const jobs::SyncRunFault& e) {
       std::cerr << "flutterlab: POST /v1/run: its worker process " << e.what() << "\n";
       send_problem(res, 500,
-                   std::string("the run ended its worker process, which ") + e.what() +
+                   std::string("the run's worker process ") + e.what() +
                        "; the server goes on (POST /v1/jobs runs a case with up to 3 attempts)");
     }
   });

@@ -172,12 +172,12 @@ ProcessSyncRunner::Child ProcessSyncRunner::take() {
   }
   int request[2], answer[2];
   if (::pipe2(request, O_CLOEXEC) != 0)
-    throw SyncRunFault(std::string("cannot start: ") + std::strerror(errno));
+    throw SyncRunFault(std::string("could not be started: ") + std::strerror(errno));
   if (::pipe2(answer, O_CLOEXEC) != 0) {
     const int e = errno;
     ::close(request[0]);
     ::close(request[1]);
-    throw SyncRunFault(std::string("cannot start: ") + std::strerror(e));
+    throw SyncRunFault(std::string("could not be started: ") + std::strerror(e));
   }
   const long pid = start_child(command_, {request[0], answer[1]});
   const int fork_error = errno;
@@ -186,7 +186,7 @@ ProcessSyncRunner::Child ProcessSyncRunner::take() {
   Child c{pid, request[1], answer[0]};
   if (pid < 0) {
     end(c, false);
-    throw SyncRunFault(std::string("cannot start: ") + std::strerror(fork_error));
+    throw SyncRunFault(std::string("could not be started: ") + std::strerror(fork_error));
   }
   ::fcntl(c.to, F_SETFL, O_NONBLOCK);
   ::fcntl(c.from, F_SETFL, O_NONBLOCK);

@@ -14,8 +14,8 @@
 
 namespace flutterlab::jobs {
 
-/// The process running a synchronous run ended before it answered: what ended it ("was killed by
-/// signal 11 (Segmentation fault)").
+/// The process of a synchronous run ended before it answered, or could not be started: what
+/// happened to it ("was killed by signal 11 (Segmentation fault)", "could not be started: ...").
 class SyncRunFault : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
