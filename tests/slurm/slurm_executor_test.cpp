@@ -6,10 +6,12 @@
 #include <httplib.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <regex>
+#include <thread>
 
 #include "engine/runs/run_case.hpp"
 #include "server/json/case_json.hpp"
@@ -243,6 +245,57 @@ TEST(SlurmExecutor, AResultTheDiskRefusesAtFirstIsStoredAtALaterPoll) {
     const json done = wait_for_job(c, id, is_terminal_state, 120);
     EXPECT_EQ(done.value("state", ""), "succeeded") << done.dump();
     EXPECT_GE(calls->load(), 3);
+    EXPECT_EQ(c.Get(("/v1/jobs/" + std::to_string(id) + "/result").c_str())->status, 200);
+  }
+  std::filesystem::remove_all(shared);
+  std::filesystem::remove_all(data);
+}
+
+namespace {
+/// Holds the write lock of the SQLite store at `db` for `seconds` from another process (Python's
+/// sqlite3, BEGIN IMMEDIATE), as a second writer or a stalled disk would; returns once it is held.
+void hold_write_lock(const std::filesystem::path& db, double seconds) {
+  const auto marker = db.parent_path() / "lock-held";
+  const std::string script =
+      "import sqlite3, sys, time, pathlib\n"
+      "c = sqlite3.connect(sys.argv[1], timeout=30, isolation_level=None)\n"
+      "c.execute('BEGIN IMMEDIATE')\n"
+      "pathlib.Path(sys.argv[2]).touch()\n"
+      "time.sleep(float(sys.argv[3]))\n"
+      "c.execute('ROLLBACK')\n";
+  const auto script_path = db.parent_path() / "hold_lock.py";
+  std::ofstream(script_path) << script;
+  const std::string command = "python3 '" + script_path.string() + "' '" + db.string() + "' '" +
+                              marker.string() + "' " + std::to_string(seconds) + " &";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  for (int k = 0; k < 500 && !std::filesystem::exists(marker); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(std::filesystem::exists(marker)) << "the lock was not taken";
+}
+}  // namespace
+
+// The store refuses a row while the executor gathers (its database locked past the 5-s busy
+// timeout, as by a stalled disk): the gather is tried again at a later poll and the job succeeds,
+// where before it failed with kind internal.
+TEST(SlurmExecutor, ARowTheStoreRefusesWhileItGathersIsStoredAtALaterPoll) {
+  ASSERT_NE(std::getenv("SLURM_CONF"), nullptr) << "run under tests/slurm/with-local-slurm.sh";
+  const auto shared = make_temp_dir("slurm-shared");
+  const auto data = make_temp_dir("slurm-data");
+  auto calls = std::make_shared<std::atomic<int>>(0);
+  app::ServerOptions o = slurm_options(data, shared, FLUTTERLAB_EXECUTABLE);
+  o.write_result = [calls, db = data / "flutterlab.sqlite3"](const std::filesystem::path& d,
+                                                             const std::string& h, const std::string& t) {
+    const jobs::StoredFile f = jobs::write_result(d, h, t);
+    if (++*calls == 1) hold_write_lock(db, 7.0);  // the row of this file waits past the busy timeout
+    return f;
+  };
+  {
+    TestServer server(o);
+    auto c = server.client();
+    const long long id = submit(c, sweep_case({0.45}));
+    const json done = wait_for_job(c, id, is_terminal_state, 180);
+    EXPECT_EQ(done.value("state", ""), "succeeded") << done.dump();
+    EXPECT_GE(calls->load(), 3);  // the point's file again at the later poll, then the job's
     EXPECT_EQ(c.Get(("/v1/jobs/" + std::to_string(id) + "/result").c_str())->status, 200);
   }
   std::filesystem::remove_all(shared);
