@@ -3,6 +3,7 @@
 # meshes, long closed-loop runs), and regression beside any of them for a test named *Regression*
 # (a value the project produced or tuned, not a published one). The default suite (scripts/test)
 # runs all but slow.
+option(FLUTTERLAB_UNITY_TESTS "Compile each test suite in unity batches of 6 files" ON)
 function(flutterlab_test_suite name label)
   cmake_parse_arguments(ARG "" "" "DIRS;LIBS" ${ARGN})
   set(sources)
@@ -14,6 +15,12 @@ function(flutterlab_test_suite name label)
     return()
   endif()
   add_executable(${name} ${sources})
+  # Unity batches of 6 test files (FLUTTERLAB_UNITY_TESTS): gtest, nlohmann-json, httplib and Eigen
+  # are parsed once a batch instead of once a file. A helper of the same name in two files' anonymous
+  # namespaces then collides: share it (a header beside the tests) or give each its own name.
+  if(FLUTTERLAB_UNITY_TESTS)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+  endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE FLUTTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              FLUTTERLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")

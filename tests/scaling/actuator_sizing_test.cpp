@@ -9,18 +9,10 @@
 #include "scaling/scale_ratios.hpp"
 #include "scaling/scaling_error.hpp"
 #include "scaling/units.hpp"
+#include "tests/scaling/paper_condition.hpp"
 
 namespace flutterlab::scaling {
 namespace {
-
-FlightCondition paper_condition() {
-  WingDescription w;
-  w.semichord_m = 5.0 * foot_m;
-  w.density_kg_m3 = 0.0023769 * find_unit("slug_ft3")->to_si;
-  w.mach = 0.85;
-  w.speed_of_sound_m_s = 1100.0 * foot_m;
-  return resolve_flight_condition(w, 3.0);
-}
 
 /// The paper's actuator: 1 deg per (c sqrt(gamma) / a_inf), in deg per tbar.
 double paper_rate_deg_per_tbar() {

@@ -14,8 +14,6 @@
 namespace flutterlab {
 namespace {
 
-double number(const simulation::RunResult& r, const char* name) { return r.number(name); }
-
 simulation::Case ct5(const char* mesh, simulation::TimeScheme scheme) {
   simulation::Case c = simulation::find_preset("agard_ct5")->value;
   c.mesh.preset = mesh;
@@ -36,9 +34,9 @@ double cl_at(const simulation::TimeHistory& h, double tbar) {
 TEST(AgardCt5Validation, DualTimeOnPaperMeshIsPeriodicAntisymmetricAndLagging) {
   const simulation::RunResult r = runs::run_case(
       simulation::ValidatedCase::validate(ct5("paper", simulation::TimeScheme::dual_time)), {});
-  const double cl_max = number(r, "cl_max"), cl_min = number(r, "cl_min");
+  const double cl_max = r.number("cl_max"), cl_min = r.number("cl_min");
   const double amplitude = 0.5 * (cl_max - cl_min);
-  EXPECT_LT(number(r, "periodicity"), 0.03);  // third cycle against the second
+  EXPECT_LT(r.number("periodicity"), 0.03);  // third cycle against the second
   EXPECT_LT(std::abs(cl_max + cl_min), 0.05 * amplitude);
   EXPECT_GT(amplitude, 0.25);
   EXPECT_LT(amplitude, 0.45);
@@ -51,8 +49,8 @@ TEST(AgardCt5Validation, DualTimeOnPaperMeshIsPeriodicAntisymmetricAndLagging) {
   EXPECT_LT(h.tbar[k_max], 2.5);
   RecordProperty("cl_max", std::to_string(cl_max));
   RecordProperty("cl_min", std::to_string(cl_min));
-  RecordProperty("cm_max", std::to_string(number(r, "cm_max")));
-  RecordProperty("cm_min", std::to_string(number(r, "cm_min")));
+  RecordProperty("cm_max", std::to_string(r.number("cm_max")));
+  RecordProperty("cm_min", std::to_string(r.number("cm_min")));
 }
 
 // The two unsteady schemes solve the same equations: on the coarse mesh (the time discretisation
@@ -63,13 +61,13 @@ TEST(AgardCt5Validation, ExplicitAndDualTimeSchemesGiveTheSameLiftHistory) {
       simulation::ValidatedCase::validate(ct5("coarse", simulation::TimeScheme::explicit_rk)), {});
   const simulation::RunResult d = runs::run_case(
       simulation::ValidatedCase::validate(ct5("coarse", simulation::TimeScheme::dual_time)), {});
-  const double amplitude = 0.5 * (number(e, "cl_max") - number(e, "cl_min"));
+  const double amplitude = 0.5 * (e.number("cl_max") - e.number("cl_min"));
   double worst = 0.0;
   const simulation::TimeHistory& hd = *d.history;
   for (std::size_t k = 0; k < hd.size(); ++k)
     if (hd.tbar[k] >= 2.0) worst = std::max(worst, std::abs(hd.cl[k] - cl_at(*e.history, hd.tbar[k])));
   EXPECT_LT(worst, 0.02 * amplitude);
-  EXPECT_LT(number(e, "periodicity"), 0.03);
+  EXPECT_LT(e.number("periodicity"), 0.03);
 }
 
 }  // namespace

@@ -6,11 +6,10 @@
 #include <string>
 
 #include "engine/core/errors.hpp"
+#include "tests/engine/flow/flow_test_airfoil.hpp"
 
 namespace flutterlab::flow {
 namespace {
-
-const geometry::Airfoil naca0012 = geometry::Airfoil::from_name("NACA0012");
 
 SolverOptions options(double mach, double alpha_deg) {
   SolverOptions o;

@@ -12,11 +12,10 @@
 #include <vector>
 
 #include "engine/flow/euler_solver.hpp"
+#include "tests/engine/flow/flow_test_airfoil.hpp"
 
 namespace flutterlab::flow {
 namespace {
-
-const geometry::Airfoil naca0012 = geometry::Airfoil::from_name("NACA0012");
 
 SolverOptions options(double mach, double alpha_deg, int levels, MultigridCycle cycle = MultigridCycle::w) {
   SolverOptions o;

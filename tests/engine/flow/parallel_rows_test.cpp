@@ -18,11 +18,10 @@
 #include "engine/flow/residual_smoothing.hpp"
 #include "engine/mesh/deformation.hpp"
 #include "server/parallel/row_thread_pool.hpp"
+#include "tests/engine/flow/flow_test_airfoil.hpp"
 
 namespace flutterlab::flow {
 namespace {
-
-const geometry::Airfoil naca0012 = geometry::Airfoil::from_name("NACA0012");
 
 SolverOptions options(int levels, ParallelRows* parallel) {
   SolverOptions o;

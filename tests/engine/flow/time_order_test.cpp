@@ -8,11 +8,10 @@
 
 #include "engine/analysis/first_harmonic.hpp"
 #include "engine/flow/euler_solver.hpp"
+#include "tests/engine/flow/flow_test_airfoil.hpp"
 
 namespace flutterlab::flow {
 namespace {
-
-const geometry::Airfoil naca0012 = geometry::Airfoil::from_name("NACA0012");
 
 SolverOptions options(double mach, int levels, int order) {
   SolverOptions o;
