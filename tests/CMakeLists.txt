@@ -18,8 +18,11 @@ function(flutterlab_test_suite name label)
   # Unity batches of 6 test files (FLUTTERLAB_UNITY_TESTS): gtest, nlohmann-json, httplib and Eigen
   # are parsed once a batch instead of once a file. A helper of the same name in two files' anonymous
   # namespaces then collides: share it (a header beside the tests) or give each its own name.
+  # GCC's -Wsubobject-linkage takes a file the batch includes for a header, and warns about test
+  # fixtures in its anonymous namespace; in a batch that is no header, so it is off there.
   if(FLUTTERLAB_UNITY_TESTS)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+    target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
   endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE FLUTTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -33,38 +33,6 @@ std::string frame(const std::string& payload) {
   return f + payload;
 }
 
-/// Writes all of `data` to `fd` (blocking); false when the other end is gone.
-bool write_all(int fd, const char* data, std::size_t n) {
-  while (n > 0) {
-    const ssize_t w = ::write(fd, data, n);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    data += w;
-    n -= static_cast<std::size_t>(w);
-  }
-  return true;
-}
-
-/// Reads exactly `n` bytes (blocking); false at the end of the pipe or an error.
-bool read_all(int fd, char* data, std::size_t n) {
-  while (n > 0) {
-    const ssize_t r = ::read(fd, data, n);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return false;
-    data += r;
-    n -= static_cast<std::size_t>(r);
-  }
-  return true;
-}
-
-bool read_frame(int fd, std::string& payload) {
-  std::uint64_t n = 0;
-  if (!read_all(fd, reinterpret_cast<char*>(&n), sizeof n)) return false;
-  if (n > (std::uint64_t{1} << 34)) return false;  // not a frame of ours (16 GiB)
-  payload.resize(n);
-  return read_all(fd, payload.data(), n);
-}
-
 enum class Wait { done, ended, timed_out };
 
 /// Waits for `fd` to be ready for `events` until `deadline`.
@@ -79,7 +47,7 @@ Wait wait_ready(int fd, short events, Clock::time_point deadline) {
   }
 }
 
-/// The whole of `bytes` down a non-blocking `fd` by `deadline`.
+/// The whole of `bytes` down `fd` by `deadline` (on a blocking `fd` the write itself waits).
 Wait send_until(int fd, const std::string& bytes, Clock::time_point deadline) {
   std::size_t sent = 0;
   while (sent < bytes.size()) {
@@ -94,7 +62,7 @@ Wait send_until(int fd, const std::string& bytes, Clock::time_point deadline) {
   return Wait::done;
 }
 
-/// Exactly `n` bytes from a non-blocking `fd` by `deadline`.
+/// Exactly `n` bytes from `fd` by `deadline` (on a blocking `fd` the read itself waits).
 Wait receive_until(int fd, char* data, std::size_t n, Clock::time_point deadline) {
   while (n > 0) {
     const ssize_t r = ::read(fd, data, n);
@@ -108,6 +76,18 @@ Wait receive_until(int fd, char* data, std::size_t n, Clock::time_point deadline
   }
   return Wait::done;
 }
+
+/// One frame from `fd` by `deadline` (the child's blocking side passes no_deadline).
+Wait receive_frame(int fd, std::string& payload, Clock::time_point deadline) {
+  std::uint64_t n = 0;
+  Wait w = receive_until(fd, reinterpret_cast<char*>(&n), sizeof n, deadline);
+  if (w == Wait::done && (n == 0 || n > (std::uint64_t{1} << 34))) return Wait::ended;  // not one of ours
+  if (w != Wait::done) return w;
+  payload.resize(n);
+  return receive_until(fd, payload.data(), n, deadline);
+}
+
+constexpr Clock::time_point no_deadline = Clock::time_point::max();
 
 /// The answer of a worker process: 'R' and the result document, or 'E' and the error as JSON.
 std::string error_answer(const json& e) { return "E" + e.dump(); }
@@ -228,15 +208,7 @@ std::string ProcessSyncRunner::run(const simulation::ValidatedCase& c, double wa
       continue;
     }
     std::string answer;
-    if (w == Wait::done) {
-      std::uint64_t n = 0;
-      w = receive_until(child.from, reinterpret_cast<char*>(&n), sizeof n, deadline);
-      if (w == Wait::done && (n == 0 || n > (std::uint64_t{1} << 34))) w = Wait::ended;  // not an answer
-      if (w == Wait::done) {
-        answer.resize(n);
-        w = receive_until(child.from, answer.data(), n, deadline);
-      }
-    }
+    if (w == Wait::done) w = receive_frame(child.from, answer, deadline);
     if (w == Wait::timed_out) {  // a run that does not stop at its bound
       end(child, true);
       throw sync_run_too_long(wall_seconds);
@@ -267,7 +239,7 @@ int sync_worker_main(int in, int out, const JobRunner& runner) {
   sigaddset(&stops, SIGINT);
   pthread_sigmask(SIG_UNBLOCK, &stops, nullptr);
   std::string request;
-  while (read_frame(in, request)) {
+  while (receive_frame(in, request, no_deadline) == Wait::done) {
     std::string answer;
     try {
       const auto nl = request.find('\n');
@@ -286,8 +258,7 @@ int sync_worker_main(int in, int out, const JobRunner& runner) {
     } catch (const std::exception& e) {
       answer = error_answer({{"kind", "internal"}, {"message", e.what()}});
     }
-    const std::string f = frame(answer);
-    if (!write_all(out, f.data(), f.size())) return 0;
+    if (send_until(out, frame(answer), no_deadline) != Wait::done) return 0;
   }
   return 0;  // the server closed the pipe, or is gone
 }
